@@ -1,0 +1,30 @@
+# geometry/: mesh import (assimp), checks and repair (CGAL), voxelization to the global particle
+# lattice (OpenVDB) and mass properties. Knows nothing of SPH.
+#
+# Heavy headers are confined: CGAL only in mesh_repair.cpp, OpenVDB only in voxelize.cpp,
+# assimp only in mesh_import.cpp. Public headers expose std and Eigen types only.
+
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(assimp REQUIRED CONFIG)
+find_package(CGAL REQUIRED CONFIG)
+# Debian installs OpenVDB's find module outside CMake's default module path; it needs
+# Boost.Iostreams (libboost-iostreams-dev) and TBB.
+list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
+find_package(OpenVDB REQUIRED)
+
+add_library(scree_geometry STATIC
+  placement.cpp
+  primitive_meshes.cpp
+  mesh_import.cpp
+  mesh_export.cpp
+  mesh_repair.cpp
+  mesh_mass_properties.cpp
+  voxelize.cpp
+  lattice_mass_properties.cpp
+  check_report.cpp)
+target_include_directories(scree_geometry PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(scree_geometry
+  PUBLIC Eigen3::Eigen
+  PRIVATE assimp::assimp CGAL::CGAL OpenVDB::openvdb)
+# Hole fairing (triangulate_refine_and_fair_hole) needs CGAL's Eigen sparse solver.
+target_compile_definitions(scree_geometry PRIVATE CGAL_EIGEN3_ENABLED)

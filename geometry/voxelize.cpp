@@ -1,0 +1,191 @@
+// OpenVDB is confined to this translation unit (its headers cost ~30 s and ~1 GiB to compile).
+#include "geometry/voxelize.hpp"
+
+#include <openvdb/openvdb.h>
+#include <openvdb/tools/LevelSetUtil.h>
+#include <openvdb/tools/MeshToVolume.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+
+#include "geometry/mesh_mass_properties.hpp"
+
+namespace scree::geometry {
+namespace {
+
+std::string format_number(double value) {
+  std::ostringstream text;
+  text.precision(4);
+  text << value;
+  return text.str();
+}
+
+// The level set, in index space: voxel (i, j, k) of the grid is lattice point (i, j, k), and
+// distances are in units of dp. Mesh vertices are mapped to index space in double precision
+// first (x − origin) / dp − 1/2, so that coordinates far from the origin lose no accuracy
+// before OpenVDB's single-precision input; the grid transform is then the identity.
+struct LevelSet {
+  openvdb::FloatGrid::Ptr distance;
+  openvdb::BoolGrid::Ptr interior;
+  std::size_t interior_count = 0;
+  double mesh_volume = 0.0;
+  double level_set_volume = 0.0;
+};
+
+LevelSet build_level_set(const Mesh& mesh, const Lattice& lattice, float exterior_band,
+                         float interior_band, double volume_tolerance, const std::string& name) {
+  static std::once_flag initialised;
+  std::call_once(initialised, [] { openvdb::initialize(); });
+  if (!(lattice.spacing > 0.0) || !std::isfinite(lattice.spacing)) {
+    throw std::invalid_argument("voxelize '" + name + "': the particle spacing dp must be > 0");
+  }
+  if (mesh.triangles.empty()) {
+    throw std::invalid_argument("voxelize '" + name + "': the mesh has no triangles");
+  }
+  const BoundingBox box = bounding_box(mesh);
+  const double limit = double(std::numeric_limits<std::int32_t>::max() / 2);
+  const Eigen::Vector3d low = (box.minimum - lattice.origin) / lattice.spacing;
+  const Eigen::Vector3d high = (box.maximum - lattice.origin) / lattice.spacing;
+  if (low.cwiseAbs().maxCoeff() > limit || high.cwiseAbs().maxCoeff() > limit) {
+    throw std::invalid_argument("voxelize '" + name +
+                                "': the mesh spans more than 2^30 particles from the lattice "
+                                "origin; check dp and the mesh units");
+  }
+
+  std::vector<openvdb::Vec3s> points;
+  points.reserve(mesh.vertices.size());
+  for (const Eigen::Vector3d& vertex : mesh.vertices) {
+    const Eigen::Vector3d index_space =
+        (vertex - lattice.origin) / lattice.spacing - Eigen::Vector3d::Constant(0.5);
+    points.emplace_back(float(index_space.x()), float(index_space.y()), float(index_space.z()));
+  }
+  std::vector<openvdb::Vec3I> triangles;
+  triangles.reserve(mesh.triangles.size());
+  for (const Triangle& t : mesh.triangles) {
+    triangles.emplace_back(openvdb::Index32(t[0]), openvdb::Index32(t[1]), openvdb::Index32(t[2]));
+  }
+  const std::vector<openvdb::Vec4I> no_quads;
+  const openvdb::math::Transform::Ptr identity =
+      openvdb::math::Transform::createLinearTransform(1.0);
+
+  LevelSet level_set;
+  level_set.distance = openvdb::tools::meshToSignedDistanceField<openvdb::FloatGrid>(
+      *identity, points, triangles, no_quads, exterior_band, interior_band);
+  level_set.interior = openvdb::tools::sdfInteriorMask(*level_set.distance, 0.0f);
+  level_set.interior_count = level_set.interior->tree().activeVoxelCount();
+
+  // Level-set volume (see voxelize.hpp): the interior count plus, over the band voxels, the
+  // smeared Heaviside H(−phi) minus the sharp indicator [phi < 0] it replaces.
+  double correction = 0.0;
+  for (auto value = level_set.distance->cbeginValueOn(); value; ++value) {
+    const double phi = double(*value);
+    const double smeared = std::clamp(0.5 - phi, 0.0, 1.0);
+    const double sharp = phi < 0.0 ? 1.0 : 0.0;
+    correction += (smeared - sharp) * double(value.getVoxelCount());
+  }
+  const double cell_volume = lattice.spacing * lattice.spacing * lattice.spacing;
+  level_set.level_set_volume = (double(level_set.interior_count) + correction) * cell_volume;
+  level_set.mesh_volume = mesh_volume(mesh);
+
+  if (!(level_set.mesh_volume > 0.0)) {
+    throw std::runtime_error("voxelize '" + name + "': the mesh encloses a non-positive volume (" +
+                             format_number(level_set.mesh_volume) +
+                             " m^3); repair it first (closed, outward normals)");
+  }
+  const double error =
+      std::abs(level_set.level_set_volume - level_set.mesh_volume) / level_set.mesh_volume;
+  if (!(error <= volume_tolerance)) {
+    throw std::runtime_error(
+        "voxelize '" + name + "': the voxelized volume " +
+        format_number(level_set.level_set_volume) + " m^3 (level set; " +
+        std::to_string(level_set.interior_count) + " particles of dp = " +
+        format_number(lattice.spacing) + " m) differs from the mesh volume " +
+        format_number(level_set.mesh_volume) + " m^3 by " + format_number(100.0 * error) +
+        " %, more than the " + format_number(100.0 * volume_tolerance) +
+        " % allowed: the surface leaks (it is not closed, or has openings wider than dp). "
+        "Run 'scree-gencase check' on the mesh and repair it");
+  }
+  return level_set;
+}
+
+}  // namespace
+
+VoxelizeResult voxelize_mesh(const Mesh& mesh, const Lattice& lattice,
+                             const VoxelizeOptions& options, const std::string& name) {
+  if (options.mode != FillMode::solid && options.layers < 1) {
+    throw std::invalid_argument("voxelize '" + name + "': a shell needs layers >= 1");
+  }
+  // The band must hold every shell point (|phi| < layers) plus one cell for the level-set
+  // volume's ramp; 3 cells is OpenVDB's default narrow band.
+  const float shell_band = float(std::max(options.layers, 1) + 1);
+  const float interior_band =
+      options.mode == FillMode::inner_shell ? std::max(3.0f, shell_band) : 3.0f;
+  const float exterior_band =
+      options.mode == FillMode::outer_shell ? std::max(3.0f, shell_band) : 3.0f;
+  LevelSet level_set =
+      build_level_set(mesh, lattice, exterior_band, interior_band, options.volume_tolerance, name);
+
+  VoxelizeResult result;
+  result.interior_count = level_set.interior_count;
+  result.mesh_volume = level_set.mesh_volume;
+  const double cell_volume = lattice.spacing * lattice.spacing * lattice.spacing;
+  result.count_volume = double(level_set.interior_count) * cell_volume;
+  result.level_set_volume = level_set.level_set_volume;
+  result.level_set_relative_error =
+      std::abs(result.level_set_volume - result.mesh_volume) / result.mesh_volume;
+  result.count_relative_error =
+      std::abs(result.count_volume - result.mesh_volume) / result.mesh_volume;
+
+  auto take = [&](const openvdb::Coord& coord) {
+    const LatticeIndex index{coord.x(), coord.y(), coord.z()};
+    result.indices.push_back(index);
+    result.positions.push_back(lattice.position(index));
+  };
+  if (options.mode == FillMode::solid) {
+    openvdb::BoolTree& interior = level_set.interior->tree();
+    interior.voxelizeActiveTiles();
+    result.indices.reserve(level_set.interior_count);
+    result.positions.reserve(level_set.interior_count);
+    for (auto voxel = interior.cbeginValueOn(); voxel; ++voxel) take(voxel.getCoord());
+  } else {
+    // Shell points all lie in the narrow band, which is stored as voxels.
+    const float layers = float(options.layers);
+    const bool inner = options.mode == FillMode::inner_shell;
+    for (auto voxel = level_set.distance->cbeginValueOn(); voxel; ++voxel) {
+      const float phi = *voxel;
+      const bool selected = inner ? (phi < 0.0f && phi > -layers) : (phi >= 0.0f && phi < layers);
+      if (selected) take(voxel.getCoord());
+    }
+  }
+  if (level_set.interior_count == 0 || result.indices.empty()) {
+    throw std::runtime_error("voxelize '" + name +
+                             "': no lattice point of dp = " + format_number(lattice.spacing) +
+                             " m falls in the selection; the body is thinner than dp (check "
+                             "the units and dp)");
+  }
+  return result;
+}
+
+std::vector<bool> lattice_points_inside(const Mesh& mesh, const Lattice& lattice,
+                                        const std::vector<LatticeIndex>& indices,
+                                        double volume_tolerance, const std::string& name) {
+  const LevelSet level_set = build_level_set(mesh, lattice, 3.0f, 3.0f, volume_tolerance, name);
+  const openvdb::BoolGrid::ConstAccessor interior = level_set.interior->getConstAccessor();
+  const std::int64_t limit = std::numeric_limits<std::int32_t>::max();
+  std::vector<bool> inside(indices.size(), false);
+  for (std::size_t n = 0; n < indices.size(); ++n) {
+    const LatticeIndex& index = indices[n];
+    if (std::abs(index[0]) > limit || std::abs(index[1]) > limit || std::abs(index[2]) > limit) {
+      continue;  // beyond any mesh OpenVDB accepted
+    }
+    inside[n] = interior.isValueOn(
+        openvdb::Coord(std::int32_t(index[0]), std::int32_t(index[1]), std::int32_t(index[2])));
+  }
+  return inside;
+}
+
+}  // namespace scree::geometry

@@ -1,0 +1,72 @@
+// Voxelization of a closed mesh onto the global particle lattice with OpenVDB (OpenVDB stays
+// in voxelize.cpp).
+//
+// Method: tools::meshToSignedDistanceField gives a narrow-band signed distance field on a grid
+// whose voxel centres are exactly the lattice points; tools::sdfInteriorMask marks phi < 0,
+// including the interior beyond the band stored as active tiles, and
+// Tree::voxelizeActiveTiles expands those tiles (iterating the band's voxels alone would miss
+// the interior). A lattice point is inside the body when phi(point) < 0.
+//
+// Leak guard. A leak (an opening wider than a voxel, or a sign-propagation failure) flips the
+// sign of a whole connected region, so it shows as a wrong enclosed volume. Comparing the raw
+// point count N dp³ with the mesh volume cannot tell a leak from honest discretization: a face
+// parallel to a lattice plane moves the count by up to (face area) dp / 2 depending on where
+// it cuts the cells, which at 5–20 particles across is several per cent, and a slack of
+// area·dp/2 is as large as the volume of a small body. Instead the guard compares the mesh
+// volume with the level-set volume of the same sign field, the sub-voxel estimate
+//   V_ls = dp³ Σ_points H(−phi/dp),  H(x) = clamp(x + 1/2, 0, 1),
+// (the smeared-Heaviside volume of Osher & Fedkiw, "Level Set Methods and Dynamic Implicit
+// Surfaces", 2003, §1.5, with a one-cell ramp). For a plane at any offset and tilt it is exact
+// up to the curvature of the surface (error O(dp²/R²) relative), so it agrees with the mesh
+// volume to well under 1 % for bodies a few particles across, while any leak changes it by the
+// volume of the region whose sign flipped. Default tolerance: 2 % relative
+// (VoxelizeOptions::volume_tolerance). The raw count volume is reported beside it.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "geometry/lattice.hpp"
+#include "geometry/mesh.hpp"
+
+namespace scree::geometry {
+
+enum class FillMode {
+  solid,        ///< every lattice point inside the surface
+  inner_shell,  ///< points inside, at depth < layers dp below the surface (body shells)
+  outer_shell,  ///< points outside, at distance < layers dp from the surface (walls)
+};
+
+struct VoxelizeOptions {
+  FillMode mode = FillMode::solid;
+  int layers = 1;                  ///< shell thickness in particle layers (shell modes)
+  double volume_tolerance = 0.02;  ///< leak guard: |V_ls − V_mesh| / V_mesh allowed
+};
+
+struct VoxelizeResult {
+  std::vector<LatticeIndex> indices;       ///< selected lattice points
+  std::vector<Eigen::Vector3d> positions;  ///< origin + (index + 0.5) dp, same order
+  std::size_t interior_count = 0;          ///< points inside the surface (all modes)
+  double mesh_volume = 0.0;                ///< m³, from the mesh (divergence theorem)
+  double count_volume = 0.0;               ///< interior_count dp³
+  double level_set_volume = 0.0;           ///< V_ls above, m³
+  double level_set_relative_error = 0.0;   ///< |V_ls − V_mesh| / V_mesh (the guard's measure)
+  double count_relative_error = 0.0;       ///< |count_volume − V_mesh| / V_mesh (reported)
+};
+
+/// Voxelizes a closed, outward-oriented mesh (see repair_mesh) onto `lattice`. Throws
+/// std::runtime_error naming `name` when the leak guard fails or the mesh encloses no
+/// lattice point, std::invalid_argument for bad options.
+VoxelizeResult voxelize_mesh(const Mesh& mesh, const Lattice& lattice,
+                             const VoxelizeOptions& options = {}, const std::string& name = "mesh");
+
+/// The complement test for "void" meshes (cutting fluid away): for each lattice index, whether
+/// its point lies inside the closed mesh. Same level set and leak guard as voxelize_mesh.
+std::vector<bool> lattice_points_inside(const Mesh& mesh, const Lattice& lattice,
+                                        const std::vector<LatticeIndex>& indices,
+                                        double volume_tolerance = 0.02,
+                                        const std::string& name = "mesh");
+
+}  // namespace scree::geometry
