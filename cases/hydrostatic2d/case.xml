@@ -1,0 +1,14 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- 2D hydrostatic tank: 0.6 m wide, water 0.3 m deep, open top, 3 wall layers. The fluid starts
+     at its hydrostatic density and gravity is ramped in over 0.5 s (Adami et al. 2012). After
+     settling the interior pressure must match rho g (H - z) within 2 %. -->
+<case name="hydrostatic2d" dimensions="2">
+  <constants gravity="0 0 -9.81" rhop0="1000" gamma="7" coefsound="10" hdp="2" cflnumber="0.2"/>
+  <geometry dp="0.0125" domain_min="-0.1 0 -0.1" domain_max="0.7 0 0.6">
+    <box role="boundary" min="0 0 0" max="0.6 0 0.45" open="top" layers="3"/>
+    <box role="fluid" min="0 0 0" max="0.6 0 0.3" hydrostatic="true"/>
+  </geometry>
+  <execution StepAlgorithm="symplectic" Kernel="wendland" ViscoTreatment="artificial" Visco="0.05"
+             ViscoBoundFactor="1" DensityDT="fourtakas" DensityDTvalue="0.1"
+             GravityRampTime="0.5" TimeMax="6" TimeOut="0.1" RhopOutMin="700" RhopOutMax="1300"/>
+</case>

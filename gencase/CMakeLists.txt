@@ -1,0 +1,40 @@
+# gencase/: the case XML to case directory tool.
+#   scree_gencase_core  case XML -> CaseDescription -> CaseData (testable, no I/O but reading XML)
+#   scree-gencase       the command line (writes the case directory, dispatches `check`)
+
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(TINYXML2 QUIET IMPORTED_TARGET tinyxml2)
+endif()
+if(TARGET PkgConfig::TINYXML2)
+  set(scree_tinyxml2 PkgConfig::TINYXML2)
+else()
+  find_library(scree_tinyxml2 tinyxml2)
+  if(NOT scree_tinyxml2)
+    message(FATAL_ERROR "gencase needs TinyXML2 (Debian: apt-get install libtinyxml2-dev)")
+  endif()
+endif()
+
+add_library(scree_gencase_core STATIC
+  xml_attributes.cpp
+  case_xml_reader.cpp
+  lattice.cpp
+  box_shapes.cpp
+  parameter_resolution.cpp
+  case_builder.cpp
+  case_summary.cpp)
+target_include_directories(scree_gencase_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(scree_gencase_core PUBLIC scree_io scree_physics PRIVATE ${scree_tinyxml2})
+
+add_executable(scree-gencase main.cpp)
+target_link_libraries(scree-gencase PRIVATE scree_gencase_core)
+
+# Mesh support (and `scree-gencase check`) only when geometry/ is part of the build.
+if(TARGET scree_geometry)
+  target_compile_definitions(scree_gencase_core PRIVATE SCREE_GENCASE_HAVE_GEOMETRY=1)
+  target_compile_definitions(scree-gencase PRIVATE SCREE_GENCASE_HAVE_GEOMETRY=1)
+  target_link_libraries(scree_gencase_core PUBLIC scree_geometry)
+  message(STATUS "Scree: gencase with geometry (meshes, check)")
+else()
+  message(STATUS "Scree: gencase without geometry (boxes only; `check` unavailable)")
+endif()

@@ -1,0 +1,67 @@
+// What a case XML says, read but not yet turned into particles (case_xml_reader.hpp fills it,
+// case_builder.hpp turns it into a case directory). Every shape keeps where it was written so
+// that later errors (a fluid box outside the domain, ...) can still name file, line and element.
+#pragma once
+
+#include <array>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gencase/gencase_error.hpp"
+#include "solver/io/case_parameters.hpp"
+
+namespace scree::gencase {
+
+enum class ShapeRole { fluid, boundary, void_region };
+const char* shape_role_name(ShapeRole role);
+
+// side="outside": a tank, wall layers outside the box surface; side="inside": a solid obstacle,
+// layers inside its surface.
+enum class BoxSide { outside, inside };
+
+// Faces of a box, indexed 2 * axis + (0 for the min face, 1 for the max face):
+// left = -x, right = +x, front = -y, back = +y, bottom = -z, top = +z.
+enum class BoxFace { left = 0, right = 1, front = 2, back = 3, bottom = 4, top = 5 };
+inline constexpr int kBoxFaceCount = 6;
+inline int face_index(int axis, bool max_side) { return 2 * axis + (max_side ? 1 : 0); }
+
+struct BoxDescription {
+  SourceLocation location;
+  ShapeRole role = ShapeRole::fluid;
+  std::array<double, 3> min = {0, 0, 0};
+  std::array<double, 3> max = {0, 0, 0};
+  // Boundary boxes only.
+  BoxSide side = BoxSide::outside;
+  std::array<bool, kBoxFaceCount> open_faces = {false, false, false, false, false, false};
+  int layers = 3;
+  bool all_layers = false;  // layers="all": fill the whole box (side="inside" only)
+  // Fluid boxes only: initial density from the hydrostatic pressure of the box's own column.
+  bool hydrostatic = false;
+};
+
+// The extension point for meshes: read and kept as written, turned into particles by the
+// geometry library once it is wired in (case_builder.cpp says what happens today).
+struct MeshDescription {
+  SourceLocation location;
+  std::map<std::string, std::string> attributes;  // as written
+};
+
+struct CaseDescription {
+  std::string source_file;
+  SourceLocation case_location;
+  SourceLocation constants_location;
+  SourceLocation geometry_location;
+
+  // Constants, geometry (dp, domain), periodicity and execution as read. The resolved fields
+  // (h, c0, B, masses, counts, fluid height) are filled by parameter_resolution.hpp.
+  io::CaseParameters parameters;
+  bool speed_of_sound_given = false;      // speedsound="..." overrides coefsound
+  std::optional<double> fluid_height;     // hswl="..." overrides the automatic fluid height
+
+  std::vector<BoxDescription> boxes;  // in file order
+  std::vector<MeshDescription> meshes;
+};
+
+}  // namespace scree::gencase

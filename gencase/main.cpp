@@ -1,0 +1,145 @@
+// scree-gencase: case XML -> case directory (parameters.txt + particles.bin).
+//
+//   scree-gencase CASE.xml OUTPUT_CASE_DIR [--dp VALUE] [--quiet]
+//   scree-gencase check MESHFILE [--units mm|cm|m]
+//
+// Exit codes: 0 success, 1 a bad case or a failed write, 2 a bad command line.
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "gencase/case_builder.hpp"
+#include "gencase/case_summary.hpp"
+#include "gencase/case_xml_reader.hpp"
+#include "gencase/xml_attributes.hpp"
+#include "solver/io/case_directory.hpp"
+
+#if defined(SCREE_GENCASE_HAVE_GEOMETRY)
+#include "geometry/check_report.hpp"
+#endif
+
+namespace {
+
+constexpr int kExitFailure = 1;
+constexpr int kExitUsage = 2;
+
+void print_usage(std::ostream& out) {
+  out << "usage:\n"
+         "  scree-gencase CASE.xml OUTPUT_CASE_DIR [--dp VALUE] [--quiet]\n"
+         "      reads the case XML and writes OUTPUT_CASE_DIR/parameters.txt and particles.bin\n"
+         "      --dp VALUE   overrides <geometry dp=...> (resolution studies)\n"
+         "      --quiet      prints nothing but errors\n"
+         "  scree-gencase check MESHFILE [--units mm|cm|m]\n"
+         "      reports on a mesh (watertight, orientation, volume, ...)\n";
+}
+
+int run_check(const std::vector<std::string>& arguments) {
+  std::string path;
+  std::string unit = "m";
+  for (std::size_t i = 0; i < arguments.size(); ++i) {
+    if (arguments[i] == "--units" && i + 1 < arguments.size()) {
+      unit = arguments[++i];
+      if (unit != "mm" && unit != "cm" && unit != "m") {
+        std::cerr << "scree-gencase check: --units " << unit << " is not mm, cm or m\n";
+        return kExitUsage;
+      }
+    } else if (path.empty() && arguments[i].rfind("--", 0) != 0) {
+      path = arguments[i];
+    } else {
+      std::cerr << "scree-gencase check: unexpected argument '" << arguments[i] << "'\n";
+      print_usage(std::cerr);
+      return kExitUsage;
+    }
+  }
+  if (path.empty()) {
+    std::cerr << "scree-gencase check: no mesh file given\n";
+    print_usage(std::cerr);
+    return kExitUsage;
+  }
+#if defined(SCREE_GENCASE_HAVE_GEOMETRY)
+  try {
+    using Result = decltype(scree::geometry::run_mesh_check(path, unit, std::cout));
+    if constexpr (std::is_void_v<Result>) {
+      scree::geometry::run_mesh_check(path, unit, std::cout);
+      return 0;
+    } else {
+      return static_cast<int>(scree::geometry::run_mesh_check(path, unit, std::cout));
+    }
+  } catch (const std::exception& error) {
+    std::cerr << "scree-gencase check: " << error.what() << "\n";
+    return kExitFailure;
+  }
+#else
+  std::cerr << "scree-gencase check: this scree-gencase was built without geometry support "
+               "(configure with -DSCREE_WITH_GEOMETRY=ON and the geometry dependencies, see "
+               "scripts/install-deps.sh)\n";
+  return kExitFailure;
+#endif
+}
+
+int run_generate(const std::vector<std::string>& arguments) {
+  std::vector<std::string> positional;
+  bool quiet = false;
+  double dp_override = 0.0;
+  for (std::size_t i = 0; i < arguments.size(); ++i) {
+    if (arguments[i] == "--quiet") {
+      quiet = true;
+    } else if (arguments[i] == "--dp") {
+      char* end = nullptr;
+      if (i + 1 < arguments.size()) dp_override = std::strtod(arguments[i + 1].c_str(), &end);
+      if (i + 1 >= arguments.size() || end == arguments[i + 1].c_str() || *end != '\0' ||
+          !(dp_override > 0) || !std::isfinite(dp_override)) {
+        std::cerr << "scree-gencase: --dp needs a positive number of metres\n";
+        return kExitUsage;
+      }
+      ++i;
+    } else if (arguments[i].rfind("--", 0) == 0) {
+      std::cerr << "scree-gencase: unknown option '" << arguments[i] << "'\n";
+      print_usage(std::cerr);
+      return kExitUsage;
+    } else {
+      positional.push_back(arguments[i]);
+    }
+  }
+  if (positional.size() != 2) {
+    print_usage(std::cerr);
+    return kExitUsage;
+  }
+  const std::string& case_file = positional[0];
+  const std::string& output_directory = positional[1];
+  try {
+    const auto start = std::chrono::steady_clock::now();
+    scree::gencase::ReadOptions options;
+    if (dp_override > 0) options.dp_override = dp_override;
+    const scree::gencase::CaseDescription description =
+        scree::gencase::read_case_xml(case_file, options);
+    const scree::gencase::GeneratedCase generated = scree::gencase::build_case(description);
+    scree::io::write_case_directory(output_directory, generated.data);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (!quiet) {
+      scree::gencase::print_case_summary(std::cout, description, generated);
+      std::cout << "  written           " << output_directory << " in " << seconds << " s\n";
+    }
+  } catch (const std::exception& error) {
+    std::cerr << "scree-gencase: " << error.what() << "\n";
+    return kExitFailure;
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> arguments(argv + 1, argv + argc);
+  if (arguments.empty() || arguments[0] == "--help" || arguments[0] == "-h") {
+    print_usage(arguments.empty() ? std::cerr : std::cout);
+    return arguments.empty() ? kExitUsage : 0;
+  }
+  if (arguments[0] == "check") return run_check({arguments.begin() + 1, arguments.end()});
+  return run_generate(arguments);
+}
