@@ -1,0 +1,40 @@
+# solver/: physics (header-only INTERFACE), io (case and frame formats), CPU backend, CUDA backend, app.
+
+# The physics: header-only HOSTDEVICE functions, no dependencies at all.
+add_library(scree_physics INTERFACE)
+target_include_directories(scree_physics INTERFACE ${PROJECT_SOURCE_DIR})
+
+# Case and frame formats: no CUDA, OpenMP or heavy libraries (linked by gencase, solver, postproc).
+find_package(ZLIB REQUIRED)
+add_library(scree_io STATIC
+  io/atomic_file.cpp
+  io/frame.cpp
+  io/case_parameters.cpp
+  io/case_directory.cpp)
+target_include_directories(scree_io PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(scree_io PUBLIC ZLIB::ZLIB)
+
+# Neighbour search helpers and the CPU (OpenMP) backend.
+add_library(scree_cpu_backend STATIC
+  neighbors/counting_sort.cpp
+  backend/solver_settings.cpp
+  backend/openmp/openmp_backend.cpp)
+target_link_libraries(scree_cpu_backend PUBLIC scree_physics scree_io OpenMP::OpenMP_CXX)
+target_compile_options(scree_cpu_backend PRIVATE $<$<COMPILE_LANGUAGE:CXX>:-O3 -march=x86-64-v3 -ffp-contract=off>)
+
+# The solver application (time loop, frames, run.json) as a library for tests, plus the binary.
+add_library(scree_solver_app STATIC
+  app/run_options.cpp
+  app/run_summary.cpp
+  app/state_frames.cpp
+  app/simulation_run.cpp
+  backend/backend_factory.cpp)
+target_link_libraries(scree_solver_app PUBLIC scree_cpu_backend)
+if(SCREE_HAVE_CUDA AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/backend/cuda/CMakeLists.txt)
+  add_subdirectory(backend/cuda)
+  target_link_libraries(scree_solver_app PUBLIC scree_cuda_backend)
+  target_compile_definitions(scree_solver_app PUBLIC SCREE_HAVE_CUDA=1)
+endif()
+
+add_executable(scree-solver app/main.cpp)
+target_link_libraries(scree-solver PRIVATE scree_solver_app)

@@ -1,0 +1,77 @@
+#include "solver/app/run_summary.hpp"
+
+#include <sys/resource.h>
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+namespace scree {
+
+namespace {
+
+std::string json_string(const std::string& text) {
+  std::ostringstream out;
+  out << '"';
+  for (const char c : text) {
+    switch (c) {
+      case '"': out << "\\\""; break;
+      case '\\': out << "\\\\"; break;
+      case '\n': out << "\\n"; break;
+      case '\t': out << "\\t"; break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20) {
+          out << "\\u" << std::hex << std::setw(4) << std::setfill('0') << static_cast<int>(c)
+              << std::dec;
+        } else {
+          out << c;
+        }
+    }
+  }
+  out << '"';
+  return out.str();
+}
+
+std::string json_number(double value) {
+  if (!std::isfinite(value)) return "null";
+  std::ostringstream out;
+  out << std::setprecision(10) << value;
+  return out.str();
+}
+
+}  // namespace
+
+std::string format_run_summary(const RunSummary& s) {
+  std::ostringstream out;
+  out << "{\n";
+  out << "  \"status\": " << json_string(s.status) << ",\n";
+  out << "  \"message\": " << json_string(s.message) << ",\n";
+  out << "  \"case\": " << json_string(s.case_directory) << ",\n";
+  out << "  \"backend\": " << json_string(s.backend) << ",\n";
+  out << "  \"particles_initial\": " << s.particles_initial << ",\n";
+  out << "  \"particles_final\": " << s.particles_final << ",\n";
+  out << "  \"particles_lost\": " << s.particles_lost << ",\n";
+  out << "  \"steps\": " << s.steps << ",\n";
+  out << "  \"steps_this_run\": " << s.steps_this_run << ",\n";
+  out << "  \"simulated_time\": " << json_number(s.simulated_time) << ",\n";
+  out << "  \"dt\": {\"min\": " << json_number(s.dt_min) << ", \"mean\": " << json_number(s.dt_mean)
+      << ", \"max\": " << json_number(s.dt_max) << ", \"steps_at_dt_min\": " << s.steps_at_dt_min
+      << "},\n";
+  out << "  \"wall_seconds\": " << json_number(s.wall_seconds) << ",\n";
+  out << "  \"loop_seconds\": " << json_number(s.loop_seconds) << ",\n";
+  out << "  \"particle_steps_per_second\": " << json_number(s.particle_steps_per_second) << ",\n";
+  out << "  \"bytes_per_particle\": " << json_number(s.bytes_per_particle) << ",\n";
+  out << "  \"peak_resident_bytes\": " << s.peak_resident_bytes << ",\n";
+  out << "  \"frames_written\": " << s.frames_written << ",\n";
+  out << "  \"restarted_from_frame\": " << s.restarted_from_frame << "\n";
+  out << "}\n";
+  return out.str();
+}
+
+std::uint64_t peak_resident_bytes() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<std::uint64_t>(usage.ru_maxrss) * 1024u;  // Linux reports KiB
+}
+
+}  // namespace scree

@@ -1,0 +1,394 @@
+#include "solver/app/simulation_run.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <limits>
+#include <ostream>
+#include <sstream>
+
+#include "solver/app/run_summary.hpp"
+#include "solver/app/state_frames.hpp"
+#include "solver/backend/backend.hpp"
+#include "solver/backend/backend_factory.hpp"
+#include "solver/io/atomic_file.hpp"
+#include "solver/io/case_directory.hpp"
+#include "solver/physics/particle_kind.hpp"
+
+namespace scree {
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+// Set by SIGINT/SIGTERM; the loop finishes the step, writes a final frame and stops.
+std::atomic<int> stop_signal{0};
+extern "C" void request_stop(int signal_number) { stop_signal.store(signal_number); }
+
+std::string format_duration(double seconds) {
+  if (!std::isfinite(seconds) || seconds < 0) return "--:--:--";
+  const auto total = static_cast<long long>(seconds + 0.5);
+  std::ostringstream out;
+  out << std::setfill('0') << std::setw(2) << total / 3600 << ':' << std::setw(2)
+      << (total / 60) % 60 << ':' << std::setw(2) << total % 60;
+  return out.str();
+}
+
+std::string format_vector(const Vector3d& v) {
+  std::ostringstream out;
+  out << std::setprecision(6) << '(' << v.x << ", " << v.y << ", " << v.z << ')';
+  return out.str();
+}
+
+// Statistics carried across restarts in the frame metadata.
+struct RunCounters {
+  std::uint64_t step = 0;
+  double time = 0.0;
+  std::uint64_t frame_index = 0;
+  std::uint64_t lost_total = 0;
+  std::uint64_t fluid_initial = 0;
+  std::uint64_t particles_initial = 0;
+  double dt_sum = 0.0;
+  double dt_min = std::numeric_limits<double>::infinity();
+  double dt_max = 0.0;
+  std::uint64_t steps_at_dt_min = 0;
+  std::uint64_t consecutive_dt_min = 0;
+};
+
+void put_counters(io::Frame& frame, const RunCounters& c) {
+  auto exact = [](double value) {
+    std::ostringstream out;
+    out << std::setprecision(17) << value;
+    return out.str();
+  };
+  frame.step = c.step;
+  frame.time = c.time;
+  frame.frame_index = c.frame_index;
+  frame.metadata["lost_total"] = std::to_string(c.lost_total);
+  frame.metadata["fluid_initial"] = std::to_string(c.fluid_initial);
+  frame.metadata["particles_initial"] = std::to_string(c.particles_initial);
+  frame.metadata["dt_sum"] = exact(c.dt_sum);
+  frame.metadata["dt_min"] = exact(c.dt_min);
+  frame.metadata["dt_max"] = exact(c.dt_max);
+  frame.metadata["steps_at_dt_min"] = std::to_string(c.steps_at_dt_min);
+  frame.metadata["consecutive_dt_min"] = std::to_string(c.consecutive_dt_min);
+}
+
+RunCounters get_counters(const io::Frame& frame) {
+  RunCounters c;
+  c.step = frame.step;
+  c.time = frame.time;
+  c.frame_index = frame.frame_index;
+  auto number = [&](const char* key) { return std::stod(frame.metadata_value(key, "0")); };
+  c.lost_total = static_cast<std::uint64_t>(number("lost_total"));
+  c.fluid_initial = static_cast<std::uint64_t>(number("fluid_initial"));
+  c.particles_initial = static_cast<std::uint64_t>(number("particles_initial"));
+  c.dt_sum = number("dt_sum");
+  c.dt_min = frame.metadata.count("dt_min") ? number("dt_min")
+                                            : std::numeric_limits<double>::infinity();
+  c.dt_max = number("dt_max");
+  c.steps_at_dt_min = static_cast<std::uint64_t>(number("steps_at_dt_min"));
+  c.consecutive_dt_min = static_cast<std::uint64_t>(number("consecutive_dt_min"));
+  return c;
+}
+
+// Frames in the folder, newest first.
+std::vector<std::pair<std::uint64_t, fs::path>> list_frames(const fs::path& folder) {
+  std::vector<std::pair<std::uint64_t, fs::path>> frames;
+  if (!fs::is_directory(folder)) return frames;
+  for (const auto& entry : fs::directory_iterator(folder)) {
+    const std::string name = entry.path().filename().string();
+    if (name.size() != 16 || name.rfind("frame_", 0) != 0 || entry.path().extension() != ".bin")
+      continue;
+    try {
+      frames.emplace_back(std::stoull(name.substr(6, 6)), entry.path());
+    } catch (const std::exception&) {
+    }
+  }
+  std::sort(frames.begin(), frames.end(), [](const auto& a, const auto& b) { return a > b; });
+  return frames;
+}
+
+class LostParticleLog {
+ public:
+  explicit LostParticleLog(fs::path path) : path_(std::move(path)) {}
+
+  // On restart: keep only the rows up to the restart time.
+  void truncate_after(double time) {
+    std::ifstream in(path_);
+    if (!in) return;
+    std::string kept, line;
+    while (std::getline(in, line)) {
+      if (line.empty() || line[0] == 'i') {
+        kept += line + "\n";
+        continue;
+      }
+      const auto comma = line.find(',');
+      const auto second = line.find(',', comma + 1);
+      if (comma != std::string::npos && std::stod(line.substr(comma + 1, second)) <= time)
+        kept += line + "\n";
+    }
+    io::write_file_atomically(path_.string(), kept);
+  }
+
+  void add(const std::vector<LostParticle>& lost) {
+    pending_.insert(pending_.end(), lost.begin(), lost.end());
+  }
+
+  void flush() {
+    if (pending_.empty()) return;
+    const bool fresh = !fs::exists(path_);
+    std::ofstream out(path_, std::ios::app);
+    if (fresh) out << "id,time,reason,x,y,z,vx,vy,vz,density\n";
+    out << std::setprecision(9);
+    for (const LostParticle& p : pending_) {
+      out << p.id << ',' << p.time << ','
+          << (p.reason == LostParticle::Reason::left_domain ? "left_domain"
+                                                            : "density_out_of_range")
+          << ',' << p.position.x << ',' << p.position.y << ',' << p.position.z << ','
+          << p.velocity.x << ',' << p.velocity.y << ',' << p.velocity.z << ',' << p.density
+          << '\n';
+    }
+    pending_.clear();
+  }
+
+  const std::vector<LostParticle>& pending() const { return pending_; }
+
+ private:
+  fs::path path_;
+  std::vector<LostParticle> pending_;
+};
+
+}  // namespace
+
+RunResult run_simulation(const RunOptions& options, std::ostream& log) {
+  const auto wall_start = Clock::now();
+  if (options.threads > 0) omp_set_num_threads(options.threads);
+
+  const io::CaseData case_data = io::read_case_directory(options.case_directory);
+  io::CaseParameters parameters = case_data.parameters;
+  if (options.time_max > 0) parameters.time_max = options.time_max;
+  const SolverSettings settings = make_solver_settings(parameters);
+
+  const fs::path output(options.output_directory);
+  const fs::path frames_folder = output / "frames";
+  std::error_code error;
+  fs::create_directories(frames_folder, error);
+  if (error) {
+    throw std::runtime_error("cannot create output folder '" + frames_folder.string() +
+                             "': " + error.message());
+  }
+  LostParticleLog lost_log(output / "lost_particles.csv");
+
+  ParticleState state;
+  RunCounters counters;
+  RunSummary summary;
+  summary.case_directory = options.case_directory;
+  const auto existing_frames = list_frames(frames_folder);
+  if (options.restart) {
+    bool loaded = false;
+    for (const auto& [index, path] : existing_frames) {
+      try {
+        const io::Frame frame = io::read_frame(path.string());
+        state = state_from_frame(frame);
+        counters = get_counters(frame);
+        loaded = true;
+        summary.restarted_from_frame = static_cast<std::int64_t>(index);
+        log << "restart: continuing from " << path.string() << " (t = " << frame.time
+            << " s, step " << frame.step << ")\n";
+        break;
+      } catch (const std::exception& damaged) {
+        log << "restart: skipping " << path.string() << ": " << damaged.what() << "\n";
+      }
+    }
+    if (!loaded) {
+      throw std::runtime_error("--restart: no complete frame in '" + frames_folder.string() +
+                               "'; run without --restart to start from the case");
+    }
+    lost_log.truncate_after(counters.time);
+  } else {
+    if (!existing_frames.empty()) {
+      throw std::runtime_error("output folder '" + output.string() +
+                               "' already holds frames; continue it with --restart or choose an "
+                               "empty folder (nothing was overwritten)");
+    }
+    state = state_from_frame(case_data.particles);
+    counters.particles_initial = state.size();
+    for (const std::uint32_t kind : state.kind) counters.fluid_initial += is_fluid(kind) ? 1 : 0;
+  }
+  summary.particles_initial = counters.particles_initial;
+
+  std::unique_ptr<Backend> backend = make_backend(options.backend, settings);
+  backend->load(state);
+  summary.backend = backend->name();
+  summary.bytes_per_particle = backend->bytes_per_particle();
+
+  auto write_frame_now = [&](const ParticleState& current) {
+    io::Frame frame = frame_from_state(current, settings);
+    put_counters(frame, counters);
+    io::write_frame((frames_folder / io::frame_file_name(counters.frame_index)).string(), frame);
+    lost_log.flush();
+    ++summary.frames_written;
+  };
+  if (!options.restart) write_frame_now(state);
+
+  stop_signal.store(0);
+  auto previous_interrupt = std::signal(SIGINT, request_stop);
+  auto previous_terminate = std::signal(SIGTERM, request_stop);
+
+  RunResult result;
+  result.status = "finished";
+  const double time_max = parameters.time_max;
+  const double time_out = parameters.time_out;
+  const auto loop_start = Clock::now();
+  auto last_progress = loop_start;
+  double particle_steps = 0.0;
+  std::uint64_t steps_this_run = 0;
+  const std::uint64_t initial_step = counters.step;
+  bool last_state_written = true;
+
+  while (counters.time < time_max * (1.0 - 1e-12)) {
+    if (options.max_steps > 0 && steps_this_run >= options.max_steps) break;
+    if (stop_signal.load() != 0) {
+      result.status = "interrupted";
+      result.exit_code = 3;
+      result.message = std::string("stopped by ") +
+                       (stop_signal.load() == SIGINT ? "SIGINT" : "SIGTERM") + " at t = " +
+                       std::to_string(counters.time) + " s; continue with --restart";
+      break;
+    }
+    particle_steps += static_cast<double>(backend->particle_count());
+    const StepReport report = backend->step(counters.time, counters.step);
+    counters.time += report.time_step;
+    ++counters.step;
+    ++steps_this_run;
+    last_state_written = false;
+    counters.dt_sum += report.time_step;
+    counters.dt_min = std::min(counters.dt_min, report.time_step);
+    counters.dt_max = std::max(counters.dt_max, report.time_step);
+    counters.consecutive_dt_min = report.time_step_clamped ? counters.consecutive_dt_min + 1 : 0;
+    if (report.time_step_clamped) ++counters.steps_at_dt_min;
+    counters.lost_total += report.lost.size();
+    lost_log.add(report.lost);
+
+    std::ostringstream failure;
+    if (report.non_finite) {
+      failure << "run unstable at t = " << counters.time << " s (step " << counters.step
+              << "): particle " << report.non_finite_id << " at "
+              << format_vector(report.non_finite_position) << ": " << report.non_finite_what
+              << ". Lower CFLnumber (now " << parameters.cfl_number
+              << "), use density diffusion (DensityDT=fourtakas), raise Visco (now "
+              << parameters.viscosity << ") or refine dp.";
+    } else if (counters.consecutive_dt_min >= static_cast<std::uint64_t>(parameters.dt_min_max_steps)) {
+      failure << "run unstable at t = " << counters.time << " s (step " << counters.step
+              << "): the time step stayed at DtMin = " << settings.dt_min << " s for "
+              << counters.consecutive_dt_min
+              << " steps (the CFL/force constraints asked for less: particles are colliding "
+                 "or accelerating without bound). Lower CFLnumber, raise Visco, or check the "
+                 "geometry for overlapping fluid and walls.";
+    } else if (counters.fluid_initial > 0 &&
+               static_cast<double>(counters.lost_total) >
+                   parameters.max_lost_fraction * static_cast<double>(counters.fluid_initial)) {
+      const LostParticle& example = report.lost.empty() ? LostParticle{} : report.lost.front();
+      failure << "run unstable at t = " << counters.time << " s (step " << counters.step
+              << "): " << counters.lost_total << " of " << counters.fluid_initial
+              << " fluid particles lost (more than MaxLostFraction = "
+              << parameters.max_lost_fraction << ")";
+      if (!report.lost.empty()) {
+        failure << ", e.g. particle " << example.id << " at " << format_vector(example.position)
+                << (example.reason == LostParticle::Reason::left_domain
+                        ? " left the domain"
+                        : " reached a density outside [RhopOutMin, RhopOutMax]");
+      }
+      failure << ". Enlarge the domain, close the walls, or lower CFLnumber.";
+    }
+    if (!failure.str().empty()) {
+      result.status = "unstable";
+      result.exit_code = 2;
+      result.message = failure.str();
+      // A diagnostic snapshot beside the frames; the frames already written stay untouched.
+      try {
+        ParticleState current;
+        backend->store(current);
+        io::Frame frame = frame_from_state(current, settings);
+        put_counters(frame, counters);
+        io::write_frame((output / "failure.bin").string(), frame);
+      } catch (const std::exception& ignored) {
+        log << "could not write failure.bin: " << ignored.what() << "\n";
+      }
+      lost_log.flush();
+      break;
+    }
+
+    if (counters.time >= static_cast<double>(counters.frame_index + 1) * time_out * (1.0 - 1e-9)) {
+      ++counters.frame_index;
+      backend->store(state);
+      write_frame_now(state);
+      last_state_written = true;
+    }
+
+    const auto now = Clock::now();
+    const double since_progress = std::chrono::duration<double>(now - last_progress).count();
+    if (!options.quiet && since_progress >= options.progress_interval_seconds) {
+      last_progress = now;
+      const double elapsed = std::chrono::duration<double>(now - loop_start).count();
+      const double rate = static_cast<double>(steps_this_run) / elapsed;
+      const double simulated_rate = (counters.time - (initial_step == 0 ? 0.0 : 0.0)) / elapsed;
+      const double eta = (time_max - counters.time) /
+                         std::max(1e-30, counters.dt_sum / static_cast<double>(counters.step)) /
+                         std::max(rate, 1e-30);
+      (void)simulated_rate;
+      log << "t = " << std::setprecision(5) << counters.time << " / " << time_max << " s  step "
+          << counters.step << "  dt " << std::setprecision(3) << report.time_step << " s  "
+          << std::setprecision(4) << rate << " steps/s  " << particle_steps / elapsed
+          << " particle-steps/s  elapsed " << format_duration(elapsed) << "  ETA "
+          << format_duration(eta) << std::endl;
+    }
+  }
+  const double loop_seconds = std::chrono::duration<double>(Clock::now() - loop_start).count();
+
+  if (result.status != "unstable" && !last_state_written) {
+    // The end state (TimeMax, --max-steps or a signal): one more frame so nothing is lost.
+    ++counters.frame_index;
+    backend->store(state);
+    write_frame_now(state);
+  }
+  lost_log.flush();
+  std::signal(SIGINT, previous_interrupt);
+  std::signal(SIGTERM, previous_terminate);
+
+  backend->store(state);
+  summary.status = result.status;
+  summary.message = result.message;
+  summary.particles_final = state.size();
+  summary.particles_lost = counters.lost_total;
+  summary.steps = counters.step;
+  summary.steps_this_run = steps_this_run;
+  summary.simulated_time = counters.time;
+  summary.dt_min = std::isfinite(counters.dt_min) ? counters.dt_min : 0.0;
+  summary.dt_max = counters.dt_max;
+  summary.dt_mean = counters.step > 0 ? counters.dt_sum / static_cast<double>(counters.step) : 0.0;
+  summary.steps_at_dt_min = counters.steps_at_dt_min;
+  summary.loop_seconds = loop_seconds;
+  summary.particle_steps_per_second = loop_seconds > 0 ? particle_steps / loop_seconds : 0.0;
+  summary.peak_resident_bytes = peak_resident_bytes();
+  summary.wall_seconds = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  io::write_file_atomically((output / "run.json").string(), format_run_summary(summary));
+
+  log << result.status << ": t = " << counters.time << " s, " << counters.step << " steps, "
+      << summary.frames_written << " frames, " << counters.lost_total << " particles lost, "
+      << std::setprecision(4) << summary.particle_steps_per_second << " particle-steps/s ("
+      << summary.backend << ")\n";
+  if (!result.message.empty()) log << result.message << "\n";
+  return result;
+}
+
+}  // namespace scree

@@ -1,0 +1,42 @@
+// What every backend (OpenMP, CUDA) offers the time loop: hold the particles, advance them one
+// step with the one physics, hand them back.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "solver/backend/solver_settings.hpp"
+#include "solver/particles/particle_state.hpp"
+
+namespace scree {
+
+struct StepReport {
+  double time_step = 0.0;          // the dt that was used
+  bool time_step_clamped = false;  // the constraints asked for less than DtMin
+  std::vector<LostParticle> lost;  // removed during this step
+  // Set when a particle's state became NaN/Inf: the run must stop.
+  bool non_finite = false;
+  std::uint32_t non_finite_id = 0;
+  Vector3d non_finite_position{};
+  std::string non_finite_what;
+};
+
+class Backend {
+ public:
+  virtual ~Backend() = default;
+  virtual std::string name() const = 0;
+  // Takes the particles (any order); Verlet needs previous_velocity/previous_density filled.
+  virtual void load(const ParticleState& state) = 0;
+  // The current particles, in the backend's memory order (restart reproduces it exactly).
+  virtual void store(ParticleState& state) const = 0;
+  virtual std::size_t particle_count() const = 0;
+  // One time step from `time`; `step_index` selects Verlet's decoupling steps.
+  virtual StepReport step(double time, std::uint64_t step_index) = 0;
+  // Bytes of working memory per particle (host for OpenMP, device for CUDA).
+  virtual double bytes_per_particle() const = 0;
+};
+
+std::unique_ptr<Backend> make_openmp_backend(const SolverSettings& settings);
+
+}  // namespace scree

@@ -1,0 +1,243 @@
+#include "solver/io/frame.hpp"
+
+#include <zlib.h>
+
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+#include "solver/io/atomic_file.hpp"
+
+namespace scree::io {
+
+namespace {
+
+// Byte writer/reader for the little-endian layout of docs/formats.md. Scree only targets
+// little-endian hosts (x86-64, aarch64); the magic check rejects files from anything else.
+class ByteWriter {
+ public:
+  template <class T>
+  void put(const T& value) {
+    const auto* raw = reinterpret_cast<const std::uint8_t*>(&value);
+    bytes_.insert(bytes_.end(), raw, raw + sizeof(T));
+  }
+  void put_bytes(const void* data, std::size_t size) {
+    const auto* raw = static_cast<const std::uint8_t*>(data);
+    bytes_.insert(bytes_.end(), raw, raw + size);
+  }
+  void put_string(const std::string& text) {
+    put<std::uint32_t>(static_cast<std::uint32_t>(text.size()));
+    put_bytes(text.data(), text.size());
+  }
+  std::vector<std::uint8_t>& bytes() { return bytes_; }
+
+ private:
+  std::vector<std::uint8_t> bytes_;
+};
+
+class ByteReader {
+ public:
+  ByteReader(const std::vector<std::uint8_t>& bytes, std::size_t end, std::string source)
+      : bytes_(bytes), end_(end), source_(std::move(source)) {}
+  template <class T>
+  T get() {
+    require(sizeof(T));
+    T value;
+    std::memcpy(&value, bytes_.data() + position_, sizeof(T));
+    position_ += sizeof(T);
+    return value;
+  }
+  std::string get_string() {
+    const auto size = get<std::uint32_t>();
+    require(size);
+    std::string text(reinterpret_cast<const char*>(bytes_.data() + position_), size);
+    position_ += size;
+    return text;
+  }
+  void get_bytes(std::vector<std::uint8_t>& out, std::size_t size) {
+    require(size);
+    out.assign(bytes_.begin() + static_cast<std::ptrdiff_t>(position_),
+               bytes_.begin() + static_cast<std::ptrdiff_t>(position_ + size));
+    position_ += size;
+  }
+
+ private:
+  void require(std::size_t size) const {
+    if (position_ + size > end_) {
+      throw FrameError("frame file '" + source_ +
+                       "' is truncated (ends inside its header or data); it cannot be used");
+    }
+  }
+  const std::vector<std::uint8_t>& bytes_;
+  std::size_t end_;
+  std::size_t position_ = 0;
+  std::string source_;
+};
+
+std::uint32_t crc32_of(const std::uint8_t* data, std::size_t size) {
+  uLong crc = crc32(0L, Z_NULL, 0);
+  // zlib takes uInt lengths: feed in chunks for frames above 4 GiB.
+  const std::size_t chunk = 1u << 30;
+  for (std::size_t offset = 0; offset < size; offset += chunk) {
+    const std::size_t length = std::min(chunk, size - offset);
+    crc = crc32(crc, data + offset, static_cast<uInt>(length));
+  }
+  return static_cast<std::uint32_t>(crc);
+}
+
+constexpr std::size_t kTrailerBytes = sizeof(std::uint32_t) + sizeof(kFrameEndMagic);
+
+}  // namespace
+
+std::size_t field_type_bytes(FieldType type) {
+  switch (type) {
+    case FieldType::float32: return 4;
+    case FieldType::float64: return 8;
+    case FieldType::uint32: return 4;
+    case FieldType::uint8: return 1;
+  }
+  return 0;
+}
+
+const char* field_type_name(FieldType type) {
+  switch (type) {
+    case FieldType::float32: return "float32";
+    case FieldType::float64: return "float64";
+    case FieldType::uint32: return "uint32";
+    case FieldType::uint8: return "uint8";
+  }
+  return "unknown";
+}
+
+bool Frame::has_field(const std::string& name) const {
+  for (const FrameField& candidate : fields)
+    if (candidate.name == name) return true;
+  return false;
+}
+
+const FrameField& Frame::field(const std::string& name) const {
+  for (const FrameField& candidate : fields)
+    if (candidate.name == name) return candidate;
+  throw FrameError("frame has no field '" + name + "'");
+}
+
+std::string Frame::metadata_value(const std::string& key, const std::string& fallback) const {
+  const auto found = metadata.find(key);
+  return found == metadata.end() ? fallback : found->second;
+}
+
+std::vector<std::uint8_t> encode_frame(const Frame& frame) {
+  ByteWriter writer;
+  writer.put_bytes(kFrameMagic, sizeof(kFrameMagic));
+  writer.put<std::uint32_t>(kFrameVersion);
+  writer.put<std::uint32_t>(frame.dimensions);
+  writer.put<std::uint64_t>(frame.step);
+  writer.put<double>(frame.time);
+  writer.put<double>(frame.time_step);
+  writer.put<std::uint64_t>(frame.frame_index);
+  writer.put<std::uint64_t>(frame.particle_count);
+  writer.put<std::uint32_t>(static_cast<std::uint32_t>(frame.metadata.size()));
+  for (const auto& [key, value] : frame.metadata) {
+    writer.put_string(key);
+    writer.put_string(value);
+  }
+  writer.put<std::uint32_t>(static_cast<std::uint32_t>(frame.fields.size()));
+  for (const FrameField& field : frame.fields) {
+    const std::size_t expected =
+        frame.particle_count * field.components * field_type_bytes(field.type);
+    if (field.bytes.size() != expected) {
+      throw std::invalid_argument("frame field '" + field.name + "' holds " +
+                                  std::to_string(field.bytes.size()) + " bytes, expected " +
+                                  std::to_string(expected));
+    }
+    writer.put_string(field.name);
+    writer.put<std::uint32_t>(static_cast<std::uint32_t>(field.type));
+    writer.put<std::uint32_t>(field.components);
+    writer.put<std::uint64_t>(field.bytes.size());
+    writer.put_bytes(field.bytes.data(), field.bytes.size());
+  }
+  const std::uint32_t checksum = crc32_of(writer.bytes().data(), writer.bytes().size());
+  writer.put<std::uint32_t>(checksum);
+  writer.put_bytes(kFrameEndMagic, sizeof(kFrameEndMagic));
+  return std::move(writer.bytes());
+}
+
+Frame decode_frame(const std::vector<std::uint8_t>& bytes, const std::string& source) {
+  if (bytes.size() < sizeof(kFrameMagic) + kTrailerBytes ||
+      std::memcmp(bytes.data(), kFrameMagic, sizeof(kFrameMagic)) != 0) {
+    throw FrameError("'" + source + "' is not a Scree frame file (bad magic or too short)");
+  }
+  if (std::memcmp(bytes.data() + bytes.size() - sizeof(kFrameEndMagic), kFrameEndMagic,
+                  sizeof(kFrameEndMagic)) != 0) {
+    throw FrameError("frame file '" + source +
+                     "' is truncated (no end marker): it was not written completely");
+  }
+  const std::size_t body = bytes.size() - kTrailerBytes;
+  std::uint32_t stored_checksum;
+  std::memcpy(&stored_checksum, bytes.data() + body, sizeof(stored_checksum));
+  if (crc32_of(bytes.data(), body) != stored_checksum) {
+    throw FrameError("frame file '" + source + "' is damaged (CRC-32 mismatch)");
+  }
+  ByteReader reader(bytes, body, source);
+  for (std::size_t i = 0; i < sizeof(kFrameMagic); ++i) reader.get<char>();
+  const auto version = reader.get<std::uint32_t>();
+  if (version != kFrameVersion) {
+    throw FrameError("frame file '" + source + "' has format version " + std::to_string(version) +
+                     "; this build reads version " + std::to_string(kFrameVersion));
+  }
+  Frame frame;
+  frame.dimensions = reader.get<std::uint32_t>();
+  frame.step = reader.get<std::uint64_t>();
+  frame.time = reader.get<double>();
+  frame.time_step = reader.get<double>();
+  frame.frame_index = reader.get<std::uint64_t>();
+  frame.particle_count = reader.get<std::uint64_t>();
+  const auto metadata_count = reader.get<std::uint32_t>();
+  for (std::uint32_t i = 0; i < metadata_count; ++i) {
+    std::string key = reader.get_string();
+    frame.metadata[key] = reader.get_string();
+  }
+  const auto field_count = reader.get<std::uint32_t>();
+  for (std::uint32_t i = 0; i < field_count; ++i) {
+    FrameField field;
+    field.name = reader.get_string();
+    field.type = static_cast<FieldType>(reader.get<std::uint32_t>());
+    if (field_type_bytes(field.type) == 0) {
+      throw FrameError("frame file '" + source + "' field '" + field.name + "' has unknown type");
+    }
+    field.components = reader.get<std::uint32_t>();
+    const auto size = reader.get<std::uint64_t>();
+    if (size != frame.particle_count * field.components * field_type_bytes(field.type)) {
+      throw FrameError("frame file '" + source + "' field '" + field.name +
+                       "' size does not match its particle count");
+    }
+    reader.get_bytes(field.bytes, size);
+    frame.fields.push_back(std::move(field));
+  }
+  return frame;
+}
+
+void write_frame(const std::string& path, const Frame& frame) {
+  const std::vector<std::uint8_t> bytes = encode_frame(frame);
+  write_file_atomically(path, bytes.data(), bytes.size());
+}
+
+Frame read_frame(const std::string& path) {
+  std::ifstream stream(path, std::ios::binary | std::ios::ate);
+  if (!stream) throw FrameError("cannot open frame file '" + path + "'");
+  const std::streamsize size = stream.tellg();
+  stream.seekg(0);
+  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(size));
+  if (size > 0 && !stream.read(reinterpret_cast<char*>(bytes.data()), size)) {
+    throw FrameError("cannot read frame file '" + path + "'");
+  }
+  return decode_frame(bytes, path);
+}
+
+std::string frame_file_name(std::uint64_t frame_index) {
+  std::ostringstream name;
+  name << "frame_" << std::setw(6) << std::setfill('0') << frame_index << ".bin";
+  return name.str();
+}
+
+}  // namespace scree::io

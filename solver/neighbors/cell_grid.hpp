@@ -1,0 +1,128 @@
+// The cell grid of the neighbour search. Particles are sorted by cell every step (no stored
+// neighbour lists, as in DualSPHysics: Dominguez et al. 2011, Comput. Phys. Commun. 182:1386).
+// Cells are numbered x fastest, so the cells of one row of a particle's neighbourhood are one
+// contiguous run of particles: the walk visits (2k+1)^2 runs in 3D, 2k+1 in 2D, where the cell
+// size is (kernel support)/k.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+
+#include "solver/physics/host_device.hpp"
+#include "solver/physics/vector3.hpp"
+
+namespace scree {
+
+struct CellCoordinates {
+  int x, y, z;
+};
+
+struct CellGrid {
+  Vector3d origin;             // domain minimum
+  Vector3d cell_size;          // per axis; periodic axes: period / count exactly
+  Vector3d inverse_cell_size;
+  int counts[3];               // cells per axis
+  int search_range[3];         // cells searched on each side, per axis (0 on a 2D case's y)
+  bool periodic[3];
+  Vector3d period;             // domain extent on each axis
+
+  SCREE_HOSTDEVICE std::uint32_t cell_count() const {
+    return static_cast<std::uint32_t>(counts[0]) * static_cast<std::uint32_t>(counts[1]) *
+           static_cast<std::uint32_t>(counts[2]);
+  }
+
+  SCREE_HOSTDEVICE SCREE_FORCEINLINE static int clamp_index(int value, int count) {
+    return value < 0 ? 0 : (value >= count ? count - 1 : value);
+  }
+
+  SCREE_HOSTDEVICE SCREE_FORCEINLINE CellCoordinates cell_of(const Vector3d& position) const {
+    return {clamp_index(static_cast<int>(floor((position.x - origin.x) * inverse_cell_size.x)),
+                        counts[0]),
+            clamp_index(static_cast<int>(floor((position.y - origin.y) * inverse_cell_size.y)),
+                        counts[1]),
+            clamp_index(static_cast<int>(floor((position.z - origin.z) * inverse_cell_size.z)),
+                        counts[2])};
+  }
+
+  SCREE_HOSTDEVICE SCREE_FORCEINLINE std::uint32_t linear_index(int x, int y, int z) const {
+    return static_cast<std::uint32_t>(x) +
+           static_cast<std::uint32_t>(counts[0]) *
+               (static_cast<std::uint32_t>(y) +
+                static_cast<std::uint32_t>(counts[1]) * static_cast<std::uint32_t>(z));
+  }
+
+  SCREE_HOSTDEVICE SCREE_FORCEINLINE std::uint32_t linear_index(const CellCoordinates& c) const {
+    return linear_index(c.x, c.y, c.z);
+  }
+
+  // Wraps a cell index on a periodic axis; returns false if a non-periodic index is outside.
+  // `shift` receives the offset to add to a neighbour's position (its periodic image).
+  SCREE_HOSTDEVICE SCREE_FORCEINLINE bool wrap(int axis, int& index, double& shift) const {
+    shift = 0.0;
+    if (index >= 0 && index < counts[axis]) return true;
+    if (!periodic[axis]) return false;
+    const double length = axis == 0 ? period.x : (axis == 1 ? period.y : period.z);
+    if (index < 0) {
+      index += counts[axis];
+      shift = -length;
+    } else {
+      index -= counts[axis];
+      shift = length;
+    }
+    return true;
+  }
+};
+
+// Walks the contiguous particle runs of the cells around a particle. `cell_begin` has
+// cell_count()+1 entries: the particles of cell c are [cell_begin[c], cell_begin[c+1]).
+// The callback receives (begin, end, shift) where shift is added to the neighbour position.
+struct CellNeighbourWalker {
+  CellGrid grid;
+  const std::uint32_t* cell_begin;
+
+  template <class Visit>
+  SCREE_HOSTDEVICE SCREE_FORCEINLINE void for_each_segment(const Vector3d& position,
+                                                           Visit&& visit) const {
+    const CellCoordinates centre = grid.cell_of(position);
+    const int range_x = grid.search_range[0];
+    for (int dz = -grid.search_range[2]; dz <= grid.search_range[2]; ++dz) {
+      int cell_z = centre.z + dz;
+      double shift_z;
+      if (!grid.wrap(2, cell_z, shift_z)) continue;
+      for (int dy = -grid.search_range[1]; dy <= grid.search_range[1]; ++dy) {
+        int cell_y = centre.y + dy;
+        double shift_y;
+        if (!grid.wrap(1, cell_y, shift_y)) continue;
+        if (!grid.periodic[0]) {
+          const int first = centre.x - range_x < 0 ? 0 : centre.x - range_x;
+          const int last =
+              centre.x + range_x >= grid.counts[0] ? grid.counts[0] - 1 : centre.x + range_x;
+          visit(cell_begin[grid.linear_index(first, cell_y, cell_z)],
+                cell_begin[grid.linear_index(last, cell_y, cell_z) + 1],
+                Vector3d{0.0, shift_y, shift_z});
+          continue;
+        }
+        // Periodic x: up to three runs (wrapped below, inside, wrapped above).
+        const int first = centre.x - range_x;
+        const int last = centre.x + range_x;
+        const int inside_first = first < 0 ? 0 : first;
+        const int inside_last = last >= grid.counts[0] ? grid.counts[0] - 1 : last;
+        visit(cell_begin[grid.linear_index(inside_first, cell_y, cell_z)],
+              cell_begin[grid.linear_index(inside_last, cell_y, cell_z) + 1],
+              Vector3d{0.0, shift_y, shift_z});
+        if (first < 0) {
+          visit(cell_begin[grid.linear_index(first + grid.counts[0], cell_y, cell_z)],
+                cell_begin[grid.linear_index(grid.counts[0] - 1, cell_y, cell_z) + 1],
+                Vector3d{-grid.period.x, shift_y, shift_z});
+        }
+        if (last >= grid.counts[0]) {
+          visit(cell_begin[grid.linear_index(0, cell_y, cell_z)],
+                cell_begin[grid.linear_index(last - grid.counts[0], cell_y, cell_z) + 1],
+                Vector3d{grid.period.x, shift_y, shift_z});
+        }
+      }
+    }
+  }
+};
+
+}  // namespace scree

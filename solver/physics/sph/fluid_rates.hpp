@@ -1,0 +1,120 @@
+// The whole per-particle SPH interaction: walk the neighbour cells, test distances, evaluate the
+// momentum and continuity terms, return the rates of particle a. Gather form (each particle sums
+// its own terms, no atomics), so results do not depend on thread count or order of threads.
+// Called by the OpenMP loop (one iteration per particle) and by the CUDA kernel (one thread per
+// particle): the one physics of both backends.
+//
+//   momentum (Monaghan 1992, eq. 3.1 with 4.1):
+//     dv_a/dt = -sum_b m_b (P_a/rho_a^2 + P_b/rho_b^2 + Pi_ab) grad_a W_ab + g   [+ laminar]
+//   continuity (Monaghan 1992, eq. 2.7):  drho_a/dt = sum_b m_b v_ab . grad_a W_ab  [+ diffusion]
+//   time-step constraint inputs: |f_a| and max_b |h v_ab . r_ab / (r_ab^2 + eta^2)|
+//   (Monaghan & Kos 1999; the seed's "stability constraints").
+// Boundary particles (DBC, Crespo et al. 2007, CMC 5:173) only integrate continuity from fluid
+// neighbours; fluid particles see fluid and boundary neighbours.
+#pragma once
+
+#include <cstdint>
+
+#include "solver/physics/host_device.hpp"
+#include "solver/physics/particle_kind.hpp"
+#include "solver/physics/sph/artificial_viscosity.hpp"
+#include "solver/physics/sph/fluid_model.hpp"
+#include "solver/physics/sph/laminar_viscosity.hpp"
+#include "solver/physics/vector3.hpp"
+
+namespace scree {
+
+struct ParticleRates {
+  Vector3f acceleration;         // dv/dt including gravity (zero for boundary particles)
+  float density_rate;            // drho/dt
+  float maximum_viscous_rate;    // max_b |h v_ab . r_ab / (r^2 + eta^2)|, for the CFL constraint
+};
+
+// View: position(i) -> Vector3d, velocity(i) -> Vector3f, density(i), pressure(i), kind(i).
+// Walker: for_each_segment(position, visit(begin, end, shift)).
+template <class Kernel, class View, class Walker>
+SCREE_HOSTDEVICE ParticleRates compute_fluid_rates(std::uint32_t a, const View& particles,
+                                                   const Walker& walker, const FluidModel& model,
+                                                   const Kernel& kernel) {
+  const Vector3d position_a = particles.position(a);
+  const Vector3f velocity_a = particles.velocity(a);
+  const float density_a = particles.density(a);
+  const float pressure_a = particles.pressure(a);
+  const bool fluid_a = is_fluid(particles.kind(a));
+  const float pressure_term_a = pressure_a / (density_a * density_a);
+  const float sound_speed_a = model.equation_of_state.sound_speed(density_a);
+  const float h = model.smoothing_length;
+
+  Vector3f acceleration = {0.0f, 0.0f, 0.0f};
+  float density_rate = 0.0f;
+  float diffusion_rate = 0.0f;
+  float maximum_viscous_rate = 0.0f;
+
+  walker.for_each_segment(position_a, [&](std::uint32_t begin, std::uint32_t end,
+                                          const Vector3d& shift) {
+    const Vector3d shifted_position_a = position_a - shift;
+    for (std::uint32_t b = begin; b < end; ++b) {
+      const std::uint32_t kind_b = particles.kind(b);
+      const bool fluid_b = is_fluid(kind_b);
+      if (!fluid_a && !fluid_b) continue;  // wall-wall pairs do not interact
+      const Vector3f r_ab = to_float(shifted_position_a - particles.position(b));
+      const float distance_squared = squared_norm(r_ab);
+      if (distance_squared >= model.support_squared || distance_squared < 1e-18f) continue;
+      const float distance = sqrtf(distance_squared);
+      const float gradient_factor = kernel.gradient_over_distance(distance);  // grad W = r_ab*f
+      const Vector3f velocity_b = particles.velocity(b);
+      const float density_b = particles.density(b);
+      const float mass_b = fluid_b ? model.fluid_particle_mass : model.boundary_particle_mass;
+      const Vector3f v_ab = velocity_a - velocity_b;
+      const float velocity_dot_position = dot(v_ab, r_ab);
+      const float position_dot_gradient = distance_squared * gradient_factor;
+
+      density_rate += mass_b * velocity_dot_position * gradient_factor;
+      const float viscous_rate =
+          fabsf(h * velocity_dot_position / (distance_squared + model.eta_squared));
+      maximum_viscous_rate = viscous_rate > maximum_viscous_rate ? viscous_rate
+                                                                 : maximum_viscous_rate;
+      if (!fluid_a) continue;
+
+      // Momentum: pressure and viscosity.
+      const float pressure_b = particles.pressure(b);
+      float pair_factor = pressure_term_a + pressure_b / (density_b * density_b);
+      const float viscosity_scale = fluid_b ? 1.0f : model.viscosity_boundary_factor;
+      if (model.viscosity_treatment == ViscosityTreatment::artificial) {
+        const float mean_sound_speed =
+            0.5f * (sound_speed_a + model.equation_of_state.sound_speed(density_b));
+        pair_factor += artificial_viscosity_pi(model.viscosity * viscosity_scale, h,
+                                               velocity_dot_position, distance_squared,
+                                               model.eta_squared, mean_sound_speed,
+                                               0.5f * (density_a + density_b));
+        acceleration -= (mass_b * pair_factor * gradient_factor) * r_ab;
+      } else {
+        acceleration -= (mass_b * pair_factor * gradient_factor) * r_ab;
+        acceleration += laminar_viscosity_factor(model.viscosity * viscosity_scale, mass_b,
+                                                 position_dot_gradient, density_a, density_b,
+                                                 distance_squared, model.eta_squared) *
+                        v_ab;
+      }
+
+      // Density diffusion: fluid-fluid pairs; Fourtakas ("full") also across the wall.
+      const DensityDiffusionModel& diffusion = model.density_diffusion;
+      if (diffusion.type != DensityDiffusion::none &&
+          (fluid_b || diffusion.type == DensityDiffusion::fourtakas)) {
+        diffusion_rate += diffusion.rate(r_ab, density_a, density_b, mass_b, position_dot_gradient,
+                                         distance_squared, model.eta_squared);
+      }
+    }
+  });
+
+  ParticleRates rates;
+  if (fluid_a) {
+    rates.acceleration = acceleration + model.gravity;
+  } else {
+    rates.acceleration = {0.0f, 0.0f, 0.0f};
+  }
+  rates.density_rate = density_rate + diffusion_rate;
+  rates.maximum_viscous_rate = maximum_viscous_rate;
+  return rates;
+}
+
+}  // namespace scree
