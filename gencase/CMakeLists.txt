@@ -31,8 +31,8 @@ target_link_libraries(scree-gencase PRIVATE scree_gencase_core)
 
 # Mesh support (and `scree-gencase check`) only when geometry/ is part of the build.
 if(TARGET scree_geometry)
-  target_compile_definitions(scree_gencase_core PRIVATE SCREE_GENCASE_HAVE_GEOMETRY=1)
-  target_compile_definitions(scree-gencase PRIVATE SCREE_GENCASE_HAVE_GEOMETRY=1)
+  # PUBLIC: the executable and the tests see it too.
+  target_compile_definitions(scree_gencase_core PUBLIC SCREE_GENCASE_HAVE_GEOMETRY=1)
   target_link_libraries(scree_gencase_core PUBLIC scree_geometry)
   message(STATUS "Scree: gencase with geometry (meshes, check)")
 else()

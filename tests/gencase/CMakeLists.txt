@@ -1,0 +1,13 @@
+# gencase unit tests: lattice and box counts, parameter resolution, the shipped cases, malformed
+# inputs, and the scree-gencase command line end to end.
+scree_add_test(NAME gencase_tests LABELS unit
+  SOURCES
+    box_shape_tests.cpp
+    parameter_resolution_tests.cpp
+    shipped_case_tests.cpp
+    malformed_case_tests.cpp
+    command_line_tests.cpp
+  LIBRARIES scree_gencase_core)
+target_compile_definitions(gencase_tests PRIVATE
+  SCREE_GENCASE_EXECUTABLE="$<TARGET_FILE:scree-gencase>")
+add_dependencies(gencase_tests scree-gencase)
