@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "gencase/box_shapes.hpp"
@@ -56,9 +58,10 @@ class DomainCheck {
       if (coordinate >= p_.domain_min[axis] - slack && coordinate <= p_.domain_max[axis] + slack)
         continue;
       std::ostringstream message;
-      message << "a " << shape_role_name(box.role) << " particle at " << "xyz"[axis] << " = "
-              << coordinate << " lies outside the domain [" << p_.domain_min[axis] << ", "
-              << p_.domain_max[axis] << "] of <geometry>; enlarge domain_min/domain_max (wall "
+      message << "a " << shape_role_name(box.role) << " particle at "
+              << "xyz"[axis] << " = " << coordinate << " lies outside the domain ["
+              << p_.domain_min[axis] << ", " << p_.domain_max[axis]
+              << "] of <geometry>; enlarge domain_min/domain_max (wall "
               << "layers reach layers*dp beyond a tank) or move the box";
       throw GencaseError(box.location, message.str());
     }
@@ -66,6 +69,28 @@ class DomainCheck {
 
  private:
   const io::CaseParameters& p_;
+};
+
+// Appends a zero-filled field of `components` values per particle to `frame` and writes values
+// straight into its bytes (little-endian host, as the frame format is).
+template <class T>
+class FieldFiller {
+ public:
+  FieldFiller(io::Frame& frame, const std::string& name, std::uint32_t components) {
+    io::FrameField field;
+    field.name = name;
+    field.type = io::field_type_of<T>();
+    field.components = components;
+    field.bytes.resize(frame.particle_count * components * sizeof(T));
+    frame.fields.push_back(std::move(field));
+    bytes_ = frame.fields.back().bytes.data();
+  }
+  void set(std::uint64_t value_index, T value) {
+    std::memcpy(bytes_ + value_index * sizeof(T), &value, sizeof(T));
+  }
+
+ private:
+  std::uint8_t* bytes_ = nullptr;
 };
 
 }  // namespace
@@ -142,8 +167,8 @@ GeneratedCase build_case(const CaseDescription& description) {
   if (fluid_points.empty()) {
     throw GencaseError(description.geometry_location,
                        "every fluid point is covered by a boundary or void box (" +
-                           std::to_string(statistics.fluid_removed_by_boundary) +
-                           " by boundary, " + std::to_string(statistics.fluid_removed_by_void) +
+                           std::to_string(statistics.fluid_removed_by_boundary) + " by boundary, " +
+                           std::to_string(statistics.fluid_removed_by_void) +
                            " by void), so the case has no fluid; move the fluid box");
   }
   if (!std::is_sorted(fluid_points.begin(), fluid_points.end()))
@@ -151,9 +176,9 @@ GeneratedCase build_case(const CaseDescription& description) {
 
   const std::uint64_t total = boundary_keys.size() + fluid_points.size();
   if (total > std::numeric_limits<std::uint32_t>::max()) {
-    throw GencaseError(description.geometry_location,
-                       "more than 2^32 particles (" + std::to_string(total) +
-                           "); ids are uint32, use a larger dp");
+    throw GencaseError(description.geometry_location, "more than 2^32 particles (" +
+                                                          std::to_string(total) +
+                                                          "); ids are uint32, use a larger dp");
   }
   statistics.boundary_count = boundary_keys.size();
   statistics.fluid_count = fluid_points.size();
@@ -182,41 +207,42 @@ GeneratedCase build_case(const CaseDescription& description) {
   frame.metadata["generator"] = "scree-gencase";
   frame.metadata["case_file"] = description.source_file;
 
-  std::vector<std::uint32_t> ids(total);
-  for (std::uint64_t i = 0; i < total; ++i) ids[i] = static_cast<std::uint32_t>(i);
-  frame.add_field("id", 1, ids);
-  ids = {};
+  // Each field is filled in place in the frame's own bytes (no second copy of the particle
+  // data: at 15 M particles that is most of the time and memory).
+  const std::uint64_t boundary_total = boundary_keys.size();
+  frame.fields.reserve(5);  // so that no field moves while a FieldFiller points into it
+  FieldFiller<std::uint32_t> ids(frame, "id", 1);
+  for (std::uint64_t i = 0; i < total; ++i) ids.set(i, static_cast<std::uint32_t>(i));
 
-  std::vector<std::uint32_t> kinds(total, make_particle_kind(ParticleType::fluid));
-  std::fill(kinds.begin(), kinds.begin() + boundary_keys.size(),
-            make_particle_kind(ParticleType::boundary));
-  frame.add_field("kind", 1, kinds);
-  kinds = {};
+  FieldFiller<std::uint32_t> kinds(frame, "kind", 1);
+  for (std::uint64_t i = 0; i < total; ++i)
+    kinds.set(
+        i, make_particle_kind(i < boundary_total ? ParticleType::boundary : ParticleType::fluid));
 
-  std::vector<double> positions(3 * total);
+  FieldFiller<double> positions(frame, "position", 3);
   const auto store_position = [&](std::uint64_t particle, std::uint64_t key) {
     const LatticeIndex index = unpack_lattice_key(key);
-    positions[3 * particle + 0] = lattice_coordinate(index[0], p.dp);
-    positions[3 * particle + 1] = p.dimensions == 2 ? 0.0 : lattice_coordinate(index[1], p.dp);
-    positions[3 * particle + 2] = lattice_coordinate(index[2], p.dp);
+    positions.set(3 * particle + 0, lattice_coordinate(index[0], p.dp));
+    positions.set(3 * particle + 1, p.dimensions == 2 ? 0.0 : lattice_coordinate(index[1], p.dp));
+    positions.set(3 * particle + 2, lattice_coordinate(index[2], p.dp));
   };
-  for (std::uint64_t i = 0; i < boundary_keys.size(); ++i) store_position(i, boundary_keys[i]);
+  for (std::uint64_t i = 0; i < boundary_total; ++i) store_position(i, boundary_keys[i]);
+  boundary_keys = {};
   for (std::uint64_t i = 0; i < fluid_points.size(); ++i)
-    store_position(boundary_keys.size() + i, fluid_points[i].first);
-  frame.add_field("position", 3, positions);
-  positions = {};
+    store_position(boundary_total + i, fluid_points[i].first);
 
-  frame.add_field("velocity", 3, std::vector<float>(3 * total, 0.0f));
+  FieldFiller<float> velocities(frame, "velocity", 3);  // zero-initialised: at rest
 
   // Density: rhop0, or hydrostatic from the top of the fluid box's own column.
-  std::vector<float> densities(total, static_cast<float>(p.reference_density));
+  FieldFiller<float> densities(frame, "density", 1);
+  for (std::uint64_t i = 0; i < total; ++i)
+    densities.set(i, static_cast<float>(p.reference_density));
   for (std::uint64_t i = 0; i < fluid_points.size(); ++i) {
     const BoxDescription& box = description.boxes[fluid_shapes[fluid_points[i].second].box_index];
     if (!box.hydrostatic) continue;
     const double z = lattice_coordinate(unpack_lattice_key(fluid_points[i].first)[2], p.dp);
-    densities[boundary_keys.size() + i] = static_cast<float>(hydrostatic_density(p, box.max[2] - z));
+    densities.set(boundary_total + i, static_cast<float>(hydrostatic_density(p, box.max[2] - z)));
   }
-  frame.add_field("density", 1, densities);
 
   result.data.parameters = p;
   return result;

@@ -25,7 +25,9 @@ enum class BoxSide { outside, inside };
 // left = -x, right = +x, front = -y, back = +y, bottom = -z, top = +z.
 enum class BoxFace { left = 0, right = 1, front = 2, back = 3, bottom = 4, top = 5 };
 inline constexpr int kBoxFaceCount = 6;
-inline int face_index(int axis, bool max_side) { return 2 * axis + (max_side ? 1 : 0); }
+inline int face_index(int axis, bool max_side) {
+  return 2 * axis + (max_side ? 1 : 0);
+}
 
 struct BoxDescription {
   SourceLocation location;
@@ -57,8 +59,8 @@ struct CaseDescription {
   // Constants, geometry (dp, domain), periodicity and execution as read. The resolved fields
   // (h, c0, B, masses, counts, fluid height) are filled by parameter_resolution.hpp.
   io::CaseParameters parameters;
-  bool speed_of_sound_given = false;      // speedsound="..." overrides coefsound
-  std::optional<double> fluid_height;     // hswl="..." overrides the automatic fluid height
+  bool speed_of_sound_given = false;   // speedsound="..." overrides coefsound
+  std::optional<double> fluid_height;  // hswl="..." overrides the automatic fluid height
 
   std::vector<BoxDescription> boxes;  // in file order
   std::vector<MeshDescription> meshes;

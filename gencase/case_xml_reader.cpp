@@ -4,9 +4,9 @@
 
 #include <cctype>
 #include <cmath>
-#include <map>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "gencase/xml_attributes.hpp"
@@ -15,9 +15,12 @@ namespace scree::gencase {
 
 const char* shape_role_name(ShapeRole role) {
   switch (role) {
-    case ShapeRole::fluid: return "fluid";
-    case ShapeRole::boundary: return "boundary";
-    case ShapeRole::void_region: return "void";
+    case ShapeRole::fluid:
+      return "fluid";
+    case ShapeRole::boundary:
+      return "boundary";
+    case ShapeRole::void_region:
+      return "void";
   }
   return "?";
 }
@@ -76,7 +79,8 @@ void read_constants(const XMLElement& element, CaseDescription& description) {
   p.coefsound = attributes.number("coefsound", p.coefsound);
   require(p.coefsound > 0, attributes, "coefsound must be positive (10 to 20 is usual)");
   if (const auto speed = attributes.number("speedsound")) {
-    require(*speed > 0, attributes, "speedsound must be positive (m/s); or remove it to use coefsound");
+    require(*speed > 0, attributes,
+            "speedsound must be positive (m/s); or remove it to use coefsound");
     p.speed_of_sound = *speed;
     description.speed_of_sound_given = true;
   }
@@ -99,8 +103,9 @@ void read_constants(const XMLElement& element, CaseDescription& description) {
   attributes.finish();
   require_no_children(element, description.source_file);
   if (p.dimensions == 2 && p.gravity[1] != 0) {
-    attributes.fail("a 2D case lives in the x-z plane: gravity must have a zero y component, e.g. "
-                    "gravity=\"0 0 -9.81\"");
+    attributes.fail(
+        "a 2D case lives in the x-z plane: gravity must have a zero y component, e.g. "
+        "gravity=\"0 0 -9.81\"");
   }
 }
 
@@ -146,8 +151,9 @@ int parse_layer_count(const std::string& text, const XmlAttributes& attributes) 
   }
   if (used == 0 || text.find_first_not_of(" \t", used) != std::string::npos || layers < 1 ||
       layers > 1000) {
-    attributes.fail("layers=\"" + text +
-                    "\" must be a whole number of wall layers, at least 1 (3 is usual), or \"all\"");
+    attributes.fail(
+        "layers=\"" + text +
+        "\" must be a whole number of wall layers, at least 1 (3 is usual), or \"all\"");
   }
   return layers;
 }
@@ -158,9 +164,11 @@ BoxDescription read_box(const XMLElement& element, const CaseDescription& descri
   const int dimensions = description.parameters.dimensions;
   BoxDescription box;
   box.location = attributes.location();
-  if (!attributes.has("role")) attributes.fail("required attribute 'role' is missing; add role=\"fluid\", \"boundary\" or \"void\"");
+  if (!attributes.has("role"))
+    attributes.fail(
+        "required attribute 'role' is missing; add role=\"fluid\", \"boundary\" or \"void\"");
   const std::string role = *attributes.choice("role", {"fluid", "boundary", "void"});
-  box.role = role == "fluid" ? ShapeRole::fluid
+  box.role = role == "fluid"      ? ShapeRole::fluid
              : role == "boundary" ? ShapeRole::boundary
                                   : ShapeRole::void_region;
   box.min = attributes.required_vector3("min");
@@ -187,7 +195,8 @@ BoxDescription read_box(const XMLElement& element, const CaseDescription& descri
     if (const auto layers = attributes.take("layers")) {
       if (to_lower(*layers) == "all") {
         if (box.side != BoxSide::inside)
-          attributes.fail("layers=\"all\" fills the box, which only makes sense with side=\"inside\"");
+          attributes.fail(
+              "layers=\"all\" fills the box, which only makes sense with side=\"inside\"");
         box.all_layers = true;
       } else {
         box.layers = parse_layer_count(*layers, attributes);
@@ -236,8 +245,8 @@ void read_geometry(const XMLElement& element, const ReadOptions& options,
     require(p.domain_min[axis] < p.domain_max[axis], attributes,
             "domain_min must be below domain_max on every axis (not on " + name + ")");
     require(p.domain_max[axis] - p.domain_min[axis] >= p.dp, attributes,
-            "dp = " + std::to_string(p.dp) + " is larger than the domain along " + name +
-                " (" + std::to_string(p.domain_max[axis] - p.domain_min[axis]) +
+            "dp = " + std::to_string(p.dp) + " is larger than the domain along " + name + " (" +
+                std::to_string(p.domain_max[axis] - p.domain_min[axis]) +
                 "); reduce dp or enlarge the domain");
   }
   attributes.finish();
@@ -279,7 +288,8 @@ void read_execution(const XMLElement& element, CaseDescription& description) {
   p.viscosity = a.number("Visco", p.viscosity);
   require(p.viscosity >= 0, a, "Visco must not be negative (alpha = 0.01 is usual)");
   p.viscosity_boundary_factor = a.number("ViscoBoundFactor", p.viscosity_boundary_factor);
-  require(p.viscosity_boundary_factor >= 0, a, "ViscoBoundFactor must not be negative (1 is usual)");
+  require(p.viscosity_boundary_factor >= 0, a,
+          "ViscoBoundFactor must not be negative (1 is usual)");
   p.density_diffusion =
       a.choice("DensityDT", {"none", "molteni", "fourtakas"}).value_or(p.density_diffusion);
   p.density_diffusion_value = a.number("DensityDTvalue", p.density_diffusion_value);
@@ -393,11 +403,11 @@ CaseDescription parse_case_xml(const std::string& text, const std::string& sourc
 CaseDescription read_case_xml(const std::string& path, const ReadOptions& options) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
-    throw GencaseError({path, 0, ""}, "cannot open the case file (" +
-                                          std::string(std::filesystem::exists(path)
-                                                          ? "not readable"
-                                                          : "no such file") +
-                                          "); check the path");
+    throw GencaseError(
+        {path, 0, ""},
+        "cannot open the case file (" +
+            std::string(std::filesystem::exists(path) ? "not readable" : "no such file") +
+            "); check the path");
   }
   std::ostringstream text;
   text << in.rdbuf();

@@ -36,9 +36,9 @@ struct LatticeBox {
 
   bool empty() const { return axes[0].empty() || axes[1].empty() || axes[2].empty(); }
   std::uint64_t count() const {
-    return empty() ? 0
-                   : static_cast<std::uint64_t>(axes[0].count()) * axes[1].count() *
-                         axes[2].count();
+    return empty()
+               ? 0
+               : static_cast<std::uint64_t>(axes[0].count()) * axes[1].count() * axes[2].count();
   }
   bool contains(const LatticeIndex& index) const {
     return axes[0].contains(index[0]) && axes[1].contains(index[1]) && axes[2].contains(index[2]);

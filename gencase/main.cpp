@@ -118,12 +118,17 @@ int run_generate(const std::vector<std::string>& arguments) {
     const scree::gencase::CaseDescription description =
         scree::gencase::read_case_xml(case_file, options);
     const scree::gencase::GeneratedCase generated = scree::gencase::build_case(description);
+    const auto built = std::chrono::steady_clock::now();
+    // Only now, with everything built and checked, is anything written.
     scree::io::write_case_directory(output_directory, generated.data);
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const auto written = std::chrono::steady_clock::now();
+    const auto seconds = [](auto from, auto to) {
+      return std::chrono::duration<double>(to - from).count();
+    };
     if (!quiet) {
       scree::gencase::print_case_summary(std::cout, description, generated);
-      std::cout << "  written           " << output_directory << " in " << seconds << " s\n";
+      std::cout << "  written           " << output_directory << " (built in "
+                << seconds(start, built) << " s, written in " << seconds(built, written) << " s)\n";
     }
   } catch (const std::exception& error) {
     std::cerr << "scree-gencase: " << error.what() << "\n";

@@ -57,7 +57,9 @@ XmlAttributes::XmlAttributes(const tinyxml2::XMLElement& element, const std::str
   }
 }
 
-void XmlAttributes::fail(const std::string& message) const { throw GencaseError(location_, message); }
+void XmlAttributes::fail(const std::string& message) const {
+  throw GencaseError(location_, message);
+}
 
 XmlAttributes::Attribute* XmlAttributes::find(const std::string& name) {
   const std::string lower = to_lower(name);
@@ -70,7 +72,9 @@ const XmlAttributes::Attribute* XmlAttributes::find(const std::string& name) con
   return const_cast<XmlAttributes*>(this)->find(name);
 }
 
-bool XmlAttributes::has(const std::string& name) const { return find(name) != nullptr; }
+bool XmlAttributes::has(const std::string& name) const {
+  return find(name) != nullptr;
+}
 
 std::optional<std::string> XmlAttributes::take(const std::string& name) {
   if (std::find(known_names_.begin(), known_names_.end(), name) == known_names_.end())

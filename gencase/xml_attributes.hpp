@@ -36,7 +36,8 @@ class XmlAttributes {
   std::array<double, 3> required_vector3(const std::string& name);
   std::optional<bool> boolean(const std::string& name);
   // A keyword out of `allowed` (compared case-insensitively, returned lower-case).
-  std::optional<std::string> choice(const std::string& name, const std::vector<std::string>& allowed);
+  std::optional<std::string> choice(const std::string& name,
+                                    const std::vector<std::string>& allowed);
 
   // Throws for any attribute that was not taken, listing the attributes this element knows.
   void finish() const;

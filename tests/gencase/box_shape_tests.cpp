@@ -59,8 +59,8 @@ TEST_CASE("lattice keys sort in z, y, x order and round-trip", "[gencase][lattic
 
 TEST_CASE("box shapes count exactly", "[gencase][box]") {
   SECTION("2D fluid box") {
-    const auto shape = BoxShape::from_description(
-        make_box(ShapeRole::fluid, {0, 0, 0}, {4, 0, 3}), 1.0, 2);
+    const auto shape =
+        BoxShape::from_description(make_box(ShapeRole::fluid, {0, 0, 0}, {4, 0, 3}), 1.0, 2);
     CHECK(shape.count() == 12);
     CHECK(count_by_enumeration(shape) == 12);
   }
@@ -126,9 +126,8 @@ TEST_CASE("overlaps: boundary wins over fluid, void removes fluid, no duplicates
           "[gencase][box]") {
   SECTION("boundary wins over fluid") {
     CaseXmlParts parts;
-    parts.shapes = {
-        R"(<box role="fluid" min="0 0 0" max="4 0 4"/>)",
-        R"(<box role="boundary" min="1 0 1" max="3 0 3" side="inside" layers="all"/>)"};
+    parts.shapes = {R"(<box role="fluid" min="0 0 0" max="4 0 4"/>)",
+                    R"(<box role="boundary" min="1 0 1" max="3 0 3" side="inside" layers="all"/>)"};
     const GeneratedCase generated = generate(parts);
     CHECK(generated.statistics.fluid_count == 12);
     CHECK(generated.statistics.boundary_count == 4);
@@ -179,8 +178,8 @@ TEST_CASE("particles sit on the lattice, never closer than dp, walls dp from flu
     const GeneratedCase generated = generate(parts);
     const auto positions = positions_of(generated);
     const auto kinds = kinds_of(generated);
-    REQUIRE(positions.size() == generated.statistics.fluid_count +
-                                    generated.statistics.boundary_count);
+    REQUIRE(positions.size() ==
+            generated.statistics.fluid_count + generated.statistics.boundary_count);
     for (const auto& position : positions) {
       for (int axis = 0; axis < 3; ++axis) {
         if (dimensions == 2 && axis == 1) {
@@ -243,7 +242,8 @@ TEST_CASE("particle order: boundary first, then fluid, each in z, y, x order; id
     if (i == 0 || i == boundary) continue;
     const auto& a = positions[i - 1];
     const auto& b = positions[i];
-    const bool ascending = a[2] < b[2] || (a[2] == b[2] && (a[1] < b[1] || (a[1] == b[1] && a[0] < b[0])));
+    const bool ascending =
+        a[2] < b[2] || (a[2] == b[2] && (a[1] < b[1] || (a[1] == b[1] && a[0] < b[0])));
     CHECK(ascending);
   }
   // Deterministic: the same input gives the same bytes.

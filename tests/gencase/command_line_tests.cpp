@@ -1,10 +1,11 @@
 // scree-gencase end to end: a good case writes a readable case directory; a bad one exits
 // non-zero, says why on stderr and writes nothing.
+#include <sys/wait.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <sys/wait.h>
 
 #include "gencase_test_support.hpp"
 #include "solver/io/case_directory.hpp"
@@ -20,9 +21,8 @@ struct RunResult {
 
 RunResult run_gencase(const std::string& arguments, const fs::path& scratch) {
   const fs::path log = scratch / "output.log";
-  const std::string command =
-      std::string("\"") + SCREE_GENCASE_EXECUTABLE + "\" " + arguments + " > \"" + log.string() +
-      "\" 2>&1";
+  const std::string command = std::string("\"") + SCREE_GENCASE_EXECUTABLE + "\" " + arguments +
+                              " > \"" + log.string() + "\" 2>&1";
   const int status = std::system(command.c_str());
   RunResult result;
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -72,7 +72,8 @@ TEST_CASE("scree-gencase on a bad case exits non-zero and writes nothing", "[gen
                   R"(<box role="fluid" min="0 0 0" max="40 0 3"/>)"};  // beyond the domain
   std::ofstream(xml) << scree::gencase::testing::make_case_xml(parts);
   const fs::path output = scratch / "case";
-  const RunResult run = run_gencase("\"" + xml.string() + "\" \"" + output.string() + "\"", scratch);
+  const RunResult run =
+      run_gencase("\"" + xml.string() + "\" \"" + output.string() + "\"", scratch);
   INFO(run.output);
   CHECK(run.exit_code == 1);
   CHECK(run.output.find("bad.xml:5: <box>") != std::string::npos);

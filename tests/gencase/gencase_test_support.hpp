@@ -2,9 +2,8 @@
 // line numbers, generation from text, and position access.
 #pragma once
 
-#include <catch2/catch.hpp>
-
 #include <array>
+#include <catch2/catch.hpp>
 #include <string>
 #include <vector>
 
@@ -19,10 +18,10 @@ namespace scree::gencase::testing {
 //   </geometry>, <execution .../>, </case>
 struct CaseXmlParts {
   std::string case_attributes = "name=\"test\" dimensions=\"2\"";
-  std::string constants = "<constants gravity=\"0 0 -9.81\" rhop0=\"1000\" gamma=\"7\" "
-                          "coefsound=\"20\" hdp=\"2\" cflnumber=\"0.2\"/>";
-  std::string geometry_attributes =
-      "dp=\"1\" domain_min=\"-10 -10 -10\" domain_max=\"20 20 20\"";
+  std::string constants =
+      "<constants gravity=\"0 0 -9.81\" rhop0=\"1000\" gamma=\"7\" "
+      "coefsound=\"20\" hdp=\"2\" cflnumber=\"0.2\"/>";
+  std::string geometry_attributes = "dp=\"1\" domain_min=\"-10 -10 -10\" domain_max=\"20 20 20\"";
   std::vector<std::string> shapes;
   std::string execution = "<execution TimeMax=\"1\" TimeOut=\"0.1\"/>";
 };
@@ -39,7 +38,9 @@ inline GeneratedCase generate(const std::string& xml) {
   return build_case(parse_case_xml(xml, "test.xml"));
 }
 
-inline GeneratedCase generate(const CaseXmlParts& parts) { return generate(make_case_xml(parts)); }
+inline GeneratedCase generate(const CaseXmlParts& parts) {
+  return generate(make_case_xml(parts));
+}
 
 inline std::vector<std::array<double, 3>> positions_of(const GeneratedCase& generated) {
   const auto flat = generated.data.particles.get_field<double>("position", 3);

@@ -174,7 +174,8 @@ TEST_CASE("malformed inputs name file, line and element", "[gencase][errors]") {
   }
   SECTION("all fluid covered by walls") {
     auto parts = valid_parts();
-    parts.shapes[0] = R"(<box role="boundary" min="0 0 0" max="4 0 3" side="inside" layers="all"/>)";
+    parts.shapes[0] =
+        R"(<box role="boundary" min="0 0 0" max="4 0 3" side="inside" layers="all"/>)";
     check_error(parts, {3, "<geometry>", "no fluid"});
   }
   SECTION("attribute of another role") {

@@ -78,9 +78,9 @@ TEST_CASE("resolved parameters follow h = hdp dp, c0 = coefsound sqrt(g H), B = 
     parts.constants = R"(<constants Gravity="0 0 -9.81" RHOP0="1000" CFLnumber="0.3"/>)";
     parts.shapes.push_back(R"(<!-- a comment is fine -->)");
     const std::string xml = make_case_xml(parts);
-    const auto with_periodic =
-        xml.substr(0, xml.find("<execution")) + "<periodic x=\"true\" z=\"false\"/>\n" +
-        xml.substr(xml.find("<execution"));
+    const auto with_periodic = xml.substr(0, xml.find("<execution")) +
+                               "<periodic x=\"true\" z=\"false\"/>\n" +
+                               xml.substr(xml.find("<execution"));
     const auto p = generate(with_periodic).data.parameters;
     CHECK(p.cfl_number == Approx(0.3));
     CHECK(p.periodic == std::array<bool, 3>{true, false, false});
