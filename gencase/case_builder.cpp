@@ -115,6 +115,17 @@ GeneratedCase build_case(const CaseDescription& description) {
     throw GencaseError(description.geometry_location,
                        "the case has no fluid; add <box role=\"fluid\" min=\"...\" max=\"...\"/>");
   }
+  // Each box's particle count is known before any is generated: refuse early what could not
+  // be numbered (uint32 ids) instead of running out of memory.
+  for (const auto* shapes : {&boundary_shapes, &fluid_shapes}) {
+    for (const IndexedShape& s : *shapes) {
+      if (s.shape.count() > std::numeric_limits<std::uint32_t>::max()) {
+        throw GencaseError(description.boxes[s.box_index].location,
+                           "the box alone asks for " + std::to_string(s.shape.count()) +
+                               " particles, more than 2^32; use a larger dp");
+      }
+    }
+  }
   const DomainCheck domain(p);
 
   // Boundary particles: each lattice point once, in lattice order.

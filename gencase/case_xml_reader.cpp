@@ -392,6 +392,8 @@ CaseDescription read_document(const tinyxml2::XMLDocument& document, const std::
 CaseDescription parse_case_xml(const std::string& text, const std::string& source,
                                const ReadOptions& options) {
   tinyxml2::XMLDocument document;
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos)
+    throw GencaseError({source, 0, ""}, "the case file is empty; see gencase/README.md");
   if (document.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS) {
     throw GencaseError({source, document.ErrorLineNum(), ""},
                        std::string("malformed XML: ") + document.ErrorStr() +

@@ -213,6 +213,12 @@ TEST_CASE("malformed inputs name file, line and element", "[gencase][errors]") {
     parts.case_attributes = R"(name="t" dimensions="4")";
     check_error(parts, {1, "<case>", "dimensions"});
   }
+  SECTION("more particles than uint32 ids can number") {
+    auto parts = valid_parts();
+    parts.geometry_attributes = R"(dp="0.0001" domain_min="-10 0 -10" domain_max="20 0 20")";
+    parts.shapes[1] = R"(<box role="fluid" min="0 0 0" max="19 0 19"/>)";
+    check_error(parts, {5, "<box>", "more than 2^32"});
+  }
   SECTION("mesh without the geometry library (or not wired yet)") {
     auto parts = valid_parts();
     parts.shapes.push_back(R"(<mesh role="boundary" file="scan.stl" units="mm"/>)");
@@ -221,6 +227,11 @@ TEST_CASE("malformed inputs name file, line and element", "[gencase][errors]") {
     check_error(parts, {6, "<mesh>", "mesh support requires the geometry library"});
 #endif
   }
+}
+
+TEST_CASE("an empty case file is an error naming the file", "[gencase][errors]") {
+  CHECK_THROWS_WITH(parse_case_xml("  \n", "empty.xml"),
+                    Catch::StartsWith("empty.xml: ") && Catch::Contains("empty"));
 }
 
 TEST_CASE("a missing case file is an error naming the file", "[gencase][errors]") {
