@@ -6,7 +6,7 @@ namespace scree {
 
 std::string run_usage() {
   return "usage: scree-solver CASE_DIR OUTPUT_DIR [options]\n"
-         "  --backend cpu|gpu   where to run (default cpu)\n"
+         "  --backend cpu|gpu|auto  where to run (default cpu; auto: the GPU when one is usable)\n"
          "  --threads N         OpenMP threads for the cpu backend\n"
          "  --restart           continue from the last complete frame in OUTPUT_DIR/frames\n"
          "  --time-max T        stop at simulated time T (overrides TimeMax)\n"
@@ -36,8 +36,8 @@ RunOptions parse_run_options(int argc, char** argv) {
     const std::string argument = argv[i];
     if (argument == "--backend") {
       options.backend = value_of(i, argument);
-      if (options.backend != "cpu" && options.backend != "gpu")
-        throw std::invalid_argument("--backend must be cpu or gpu\n" + run_usage());
+      if (options.backend != "cpu" && options.backend != "gpu" && options.backend != "auto")
+        throw std::invalid_argument("--backend must be cpu, gpu or auto\n" + run_usage());
     } else if (argument == "--threads") {
       options.threads = static_cast<int>(number_of(i, argument));
       if (options.threads < 1) throw std::invalid_argument("--threads must be at least 1");

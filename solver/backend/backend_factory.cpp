@@ -17,6 +17,7 @@ bool gpu_backend_available() {
 }
 
 std::unique_ptr<Backend> make_backend(const std::string& name, const SolverSettings& settings) {
+  if (name == "auto") return make_backend(gpu_backend_available() ? "gpu" : "cpu", settings);
   if (name == "cpu") return make_openmp_backend(settings);
   if (name == "gpu") {
 #if defined(SCREE_HAVE_CUDA)

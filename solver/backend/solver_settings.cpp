@@ -3,8 +3,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "solver/physics/kernels/cubic_spline.hpp"
-#include "solver/physics/kernels/wendland_c2.hpp"
 
 namespace scree {
 
@@ -104,9 +102,6 @@ SolverSettings make_solver_settings(const io::CaseParameters& p) {
                                                         : DensityDiffusion::none;
   diffusion.coefficient =
       static_cast<float>(2.0 * p.density_diffusion_value * p.smoothing_length * p.speed_of_sound);
-  diffusion.hydrostatic_factor = static_cast<float>(-p.reference_density / p.eos_b);
-  diffusion.inverse_gamma = static_cast<float>(1.0 / p.gamma);
-  diffusion.reference_density = static_cast<float>(p.reference_density);
   diffusion.gravity = model.gravity;
 
   settings.grid = make_cell_grid(p, 2.0 * p.smoothing_length);

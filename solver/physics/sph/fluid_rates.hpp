@@ -80,9 +80,9 @@ SCREE_HOSTDEVICE ParticleRates compute_fluid_rates(std::uint32_t a, const View& 
       const float pressure_b = particles.pressure(b);
       float pair_factor = pressure_term_a + pressure_b / (density_b * density_b);
       const float viscosity_scale = fluid_b ? 1.0f : model.viscosity_boundary_factor;
+      const float mean_sound_speed =
+          0.5f * (sound_speed_a + model.equation_of_state.sound_speed(density_b));
       if (model.viscosity_treatment == ViscosityTreatment::artificial) {
-        const float mean_sound_speed =
-            0.5f * (sound_speed_a + model.equation_of_state.sound_speed(density_b));
         pair_factor += artificial_viscosity_pi(model.viscosity * viscosity_scale, h,
                                                velocity_dot_position, distance_squared,
                                                model.eta_squared, mean_sound_speed,
@@ -96,12 +96,14 @@ SCREE_HOSTDEVICE ParticleRates compute_fluid_rates(std::uint32_t a, const View& 
                         v_ab;
       }
 
-      // Density diffusion: fluid-fluid pairs; Fourtakas ("full") also across the wall.
+      // Density diffusion between fluid particles only: DBC wall densities do not follow the
+      // hydrostatic profile (deep wall layers stay at rho0), so diffusing across the wall would
+      // pull the fluid next to it off equilibrium (DualSPHysics's DDT2 variant).
       const DensityDiffusionModel& diffusion = model.density_diffusion;
-      if (diffusion.type != DensityDiffusion::none &&
-          (fluid_b || diffusion.type == DensityDiffusion::fourtakas)) {
-        diffusion_rate += diffusion.rate(r_ab, density_a, density_b, mass_b, position_dot_gradient,
-                                         distance_squared, model.eta_squared);
+      if (diffusion.type != DensityDiffusion::none && fluid_b) {
+        diffusion_rate += diffusion.rate(r_ab, density_a, density_b, mean_sound_speed, mass_b,
+                                         position_dot_gradient, distance_squared,
+                                         model.eta_squared);
       }
     }
   });

@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# CPU benchmark (issue 2): the 3D dam break (SPHERIC test 2 geometry) at about 100 k and 400 k
+# particles, Symplectic, Wendland, h = 2 dp, CFL 0.2, Fourtakas 0.1 (the case defaults), run for a
+# fixed number of steps. Prints particle-steps per second = all particles x steps / loop seconds,
+# from each run's run.json.
+# Usage: bench/cpu_dambreak3d.sh [steps] [threads]   (build first: cmake --build build)
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+steps="${1:-40}"
+threads="${2:-$(nproc)}"
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+printf '%-8s %10s %8s %10s %16s %12s\n' "dp (m)" "particles" "steps" "loop (s)" "particle-steps/s" "bytes/part."
+for dp in 0.025 0.014; do
+  "$root/build/gencase/scree-gencase" "$root/cases/dambreak3d/case.xml" "$work/case_$dp" --dp "$dp" --quiet
+  "$root/build/solver/scree-solver" "$work/case_$dp" "$work/out_$dp" --quiet --threads "$threads" \
+    --max-steps "$steps" 2>/dev/null || true
+  python3 - "$work/out_$dp/run.json" "$dp" <<'PY'
+import json, sys
+run = json.load(open(sys.argv[1]))
+print(f"{sys.argv[2]:<8} {run['particles_initial']:>10} {run['steps_this_run']:>8} "
+      f"{run['loop_seconds']:>10.2f} {run['particle_steps_per_second']:>16.3e} "
+      f"{run['bytes_per_particle']:>12.0f}")
+PY
+done
+echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), threads $threads, $(date -u +%Y-%m-%d)"

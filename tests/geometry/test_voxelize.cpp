@@ -1,0 +1,227 @@
+// Voxelization onto the global lattice: volume and inertia against closed forms at
+// D/dp >= 20 and their convergence, lattice alignment, shells, the void test, the leak guard.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <set>
+
+#include "geometry/lattice_mass_properties.hpp"
+#include "geometry/mesh_mass_properties.hpp"
+#include "geometry/placement.hpp"
+#include "geometry/primitive_meshes.hpp"
+#include "geometry/voxelize.hpp"
+
+using namespace scree::geometry;
+
+namespace {
+
+struct Errors {
+  double volume;
+  double inertia;  // largest relative error of the principal moments (diagonal here)
+};
+
+Errors voxel_errors(const Mesh& mesh, double dp, double exact_volume,
+                    const Eigen::Vector3d& exact_inertia_diagonal) {
+  Lattice lattice;
+  lattice.spacing = dp;
+  const VoxelizeResult voxels = voxelize_mesh(mesh, lattice);
+  const MassProperties p = lattice_mass_properties(voxels.positions, dp, 1.0);
+  double inertia_error = 0.0;
+  for (int axis = 0; axis < 3; ++axis) {
+    inertia_error = std::max(inertia_error, std::abs(p.inertia_about_centre(axis, axis) /
+                                                         exact_inertia_diagonal[axis] -
+                                                     1.0));
+  }
+  return {std::abs(p.volume / exact_volume - 1.0), inertia_error};
+}
+
+// An off-lattice centre so that no symmetry of the lattice flatters the count.
+const Eigen::Vector3d centre(0.0137, -0.0291, 0.0063);
+
+}  // namespace
+
+TEST_CASE("a voxelized sphere has the volume and inertia of the sphere", "[geometry][voxelize]") {
+  const double radius = 0.5;
+  const Mesh sphere = make_icosphere(radius, 5, centre);  // 20480 triangles
+  const double volume = 4.0 / 3.0 * M_PI * std::pow(radius, 3);
+  const Eigen::Vector3d inertia = Eigen::Vector3d::Constant(0.4 * volume * radius * radius);
+  const Errors coarse = voxel_errors(sphere, 2 * radius / 10, volume, inertia);
+  const Errors at_20 = voxel_errors(sphere, 2 * radius / 20, volume, inertia);
+  const Errors at_40 = voxel_errors(sphere, 2 * radius / 40, volume, inertia);
+  const Errors at_80 = voxel_errors(sphere, 2 * radius / 80, volume, inertia);
+  INFO("volume errors " << coarse.volume << ' ' << at_20.volume << ' ' << at_40.volume << ' '
+                        << at_80.volume);
+  INFO("inertia errors " << coarse.inertia << ' ' << at_20.inertia << ' ' << at_40.inertia << ' '
+                         << at_80.inertia);
+  CHECK(at_20.volume < 0.01);
+  CHECK(at_20.inertia < 0.01);
+  CHECK(at_40.volume < 0.005);
+  CHECK(at_40.inertia < 0.005);
+  CHECK(at_80.volume < 0.002);
+  CHECK(at_80.inertia < 0.002);
+  // Converging: the finer lattices beat the coarse one by a wide margin.
+  CHECK(at_80.volume < 0.25 * coarse.volume);
+  CHECK(at_80.inertia < 0.25 * coarse.inertia);
+}
+
+TEST_CASE("a voxelized cube matches the cube, at any offset and rotation",
+          "[geometry][voxelize]") {
+  const double side = 1.0, dp = side / 20;
+  const double volume = side * side * side;
+  const Eigen::Vector3d inertia = Eigen::Vector3d::Constant(volume * side * side / 6.0);
+  SECTION("axis aligned, off the lattice") {
+    const Mesh cube = make_box(centre, centre + Eigen::Vector3d::Constant(side));
+    const Errors errors = voxel_errors(cube, dp, volume, inertia);
+    CHECK(errors.volume < 1e-12);        // 20 x 20 x 20 points exactly
+    CHECK(errors.inertia < 0.01);        // point masses: 1 − 1/20² of the continuous value
+    CHECK(errors.inertia == Approx(1.0 / 400).epsilon(1e-6));
+  }
+  SECTION("rotated") {
+    Mesh cube = make_box(Eigen::Vector3d::Constant(-0.5 * side), Eigen::Vector3d::Constant(0.5 * side));
+    Placement placement;
+    placement.rotation_degrees = Eigen::Vector3d(17, 31, 43);
+    placement.translation = centre;
+    apply_placement(placement, cube);
+    Lattice lattice;
+    lattice.spacing = dp;
+    const VoxelizeResult voxels = voxelize_mesh(cube, lattice);
+    const MassProperties p = lattice_mass_properties(voxels.positions, dp, 1.0);
+    CHECK(std::abs(p.volume / volume - 1.0) < 0.01);
+    // Rotate the continuous inertia (isotropic for a cube) and compare the whole tensor.
+    const Eigen::Matrix3d exact = inertia.asDiagonal();
+    CHECK((p.inertia_about_centre - exact).norm() < 0.01 * exact.norm());
+  }
+}
+
+TEST_CASE("a voxelized cylinder matches the cylinder", "[geometry][voxelize]") {
+  const double radius = 0.25, height = 1.0;
+  const Mesh cylinder = make_cylinder(radius, height, 256, centre);
+  const double volume = M_PI * radius * radius * height;
+  const Eigen::Vector3d inertia(volume * (3 * radius * radius + height * height) / 12,
+                                volume * (3 * radius * radius + height * height) / 12,
+                                0.5 * volume * radius * radius);
+  const Errors at_20 = voxel_errors(cylinder, 2 * radius / 20, volume, inertia);
+  const Errors at_40 = voxel_errors(cylinder, 2 * radius / 40, volume, inertia);
+  INFO("volume errors " << at_20.volume << ' ' << at_40.volume);
+  INFO("inertia errors " << at_20.inertia << ' ' << at_40.inertia);
+  CHECK(at_20.volume < 0.01);
+  CHECK(at_20.inertia < 0.01);
+  CHECK(at_40.volume < 0.005);
+  CHECK(at_40.inertia < 0.005);
+}
+
+TEST_CASE("particles sit on the one global lattice", "[geometry][voxelize]") {
+  Lattice lattice;
+  lattice.spacing = 0.04;
+  lattice.origin = Eigen::Vector3d(0.01, -0.02, 0.003);
+  const Mesh sphere = make_icosphere(0.3, 4, Eigen::Vector3d(0.11, 0.07, -0.05));
+  const VoxelizeResult voxels = voxelize_mesh(sphere, lattice);
+  REQUIRE(voxels.indices.size() == voxels.positions.size());
+  REQUIRE(voxels.indices.size() == voxels.interior_count);
+  std::set<LatticeIndex> unique(voxels.indices.begin(), voxels.indices.end());
+  CHECK(unique.size() == voxels.indices.size());
+  for (std::size_t n = 0; n < voxels.indices.size(); ++n) {
+    const LatticeIndex& i = voxels.indices[n];
+    const Eigen::Vector3d expected =
+        lattice.origin + lattice.spacing * Eigen::Vector3d(i[0] + 0.5, i[1] + 0.5, i[2] + 0.5);
+    REQUIRE((voxels.positions[n] - expected).norm() < 1e-12);
+    // Inside the sphere, and every point inside the sphere by a margin is taken.
+    REQUIRE((voxels.positions[n] - Eigen::Vector3d(0.11, 0.07, -0.05)).norm() < 0.3 + 1e-9);
+  }
+  // Every lattice point deeper than a hair inside the sphere is present.
+  std::size_t deep_points = 0;
+  const LatticeIndex low = lattice.index_containing(Eigen::Vector3d(-0.2, -0.24, -0.36));
+  const LatticeIndex high = lattice.index_containing(Eigen::Vector3d(0.42, 0.38, 0.26));
+  for (std::int64_t i = low[0]; i <= high[0]; ++i)
+    for (std::int64_t j = low[1]; j <= high[1]; ++j)
+      for (std::int64_t k = low[2]; k <= high[2]; ++k) {
+        const LatticeIndex index{i, j, k};
+        // Radius of the icosphere's inscribed polyhedron is > 0.299 at 4 subdivisions.
+        if ((lattice.position(index) - Eigen::Vector3d(0.11, 0.07, -0.05)).norm() < 0.295) {
+          ++deep_points;
+          REQUIRE(unique.count(index) == 1);
+        }
+      }
+  CHECK(deep_points > 1000);
+}
+
+TEST_CASE("shells inside and outside the surface", "[geometry][voxelize]") {
+  const double side = 1.0, dp = 0.05;  // a cube on cell boundaries: 20 points per side
+  const Mesh cube = make_box(Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(side));
+  Lattice lattice;
+  lattice.spacing = dp;
+  VoxelizeOptions options;
+  options.layers = 3;
+  options.mode = FillMode::inner_shell;
+  const VoxelizeResult inner = voxelize_mesh(cube, lattice, options);
+  CHECK(inner.indices.size() == 20 * 20 * 20 - 14 * 14 * 14);
+  for (const LatticeIndex& i : inner.indices) {
+    const std::int64_t depth =
+        std::min({i[0], i[1], i[2], 19 - i[0], 19 - i[1], 19 - i[2]});
+    REQUIRE(depth >= 0);
+    REQUIRE(depth < 3);
+  }
+  options.mode = FillMode::outer_shell;
+  const VoxelizeResult outer = voxelize_mesh(cube, lattice, options);
+  // Points within 3 dp of the cube (Euclidean, so rounded edges and corners).
+  std::size_t expected = 0;
+  for (int i = -3; i < 23; ++i)
+    for (int j = -3; j < 23; ++j)
+      for (int k = -3; k < 23; ++k) {
+        const Eigen::Vector3d p = lattice.position({i, j, k});
+        const Eigen::Vector3d outside = (p - p.cwiseMax(Eigen::Vector3d::Zero()).cwiseMin(
+                                                 Eigen::Vector3d::Constant(side)));
+        const double distance = outside.norm();
+        if (distance > 0.0 && distance < 3 * dp - 1e-9) ++expected;
+      }
+  CHECK(outer.indices.size() == expected);
+  // The shells and the solid interleave without overlap.
+  const VoxelizeResult solid = voxelize_mesh(cube, lattice);
+  std::set<LatticeIndex> solid_set(solid.indices.begin(), solid.indices.end());
+  for (const LatticeIndex& i : outer.indices) REQUIRE(solid_set.count(i) == 0);
+  for (const LatticeIndex& i : inner.indices) REQUIRE(solid_set.count(i) == 1);
+}
+
+TEST_CASE("the void test agrees with the solid fill", "[geometry][voxelize]") {
+  Lattice lattice;
+  lattice.spacing = 0.05;
+  const Mesh sphere = make_icosphere(0.4, 4, centre);
+  const VoxelizeResult solid = voxelize_mesh(sphere, lattice);
+  std::set<LatticeIndex> solid_set(solid.indices.begin(), solid.indices.end());
+  std::vector<LatticeIndex> block;  // a fluid block around the sphere
+  for (int i = -12; i < 12; ++i)
+    for (int j = -12; j < 12; ++j)
+      for (int k = -12; k < 12; ++k) block.push_back({i, j, k});
+  const std::vector<bool> inside = lattice_points_inside(sphere, lattice, block);
+  std::size_t count = 0;
+  for (std::size_t n = 0; n < block.size(); ++n) {
+    REQUIRE(inside[n] == (solid_set.count(block[n]) == 1));
+    count += inside[n];
+  }
+  CHECK(count == solid.indices.size());
+}
+
+TEST_CASE("the leak guard refuses an open mesh and names it", "[geometry][voxelize]") {
+  Mesh sphere = make_icosphere(0.5, 4);
+  // Cut away a cap wider than several dp: the exterior floods the interior.
+  Mesh open = sphere;
+  open.triangles.clear();
+  for (const Triangle& t : sphere.triangles) {
+    if ((sphere.vertices[t[0]] + sphere.vertices[t[1]] + sphere.vertices[t[2]]).z() < 3 * 0.3) {
+      open.triangles.push_back(t);
+    }
+  }
+  Lattice lattice;
+  lattice.spacing = 0.05;
+  CHECK_NOTHROW(voxelize_mesh(sphere, lattice, {}, "whole sphere"));
+  CHECK_THROWS_WITH(voxelize_mesh(open, lattice, {}, "open sphere"),
+                    Catch::Contains("open sphere") && Catch::Contains("leaks"));
+}
+
+TEST_CASE("a body thinner than dp is refused", "[geometry][voxelize]") {
+  const Mesh plate = make_box(Eigen::Vector3d(0.01, 0.01, 0.01), Eigen::Vector3d(1, 1, 0.02));
+  Lattice lattice;
+  lattice.spacing = 0.1;
+  VoxelizeOptions options;
+  options.volume_tolerance = 10.0;  // let it through the guard to reach the emptiness check
+  CHECK_THROWS_WITH(voxelize_mesh(plate, lattice, options, "plate"), Catch::Contains("plate"));
+}
