@@ -1,0 +1,19 @@
+# postproc/: frames to ParaView files, probe time series, PIV-like fields and plots (VTK 9).
+find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
+
+add_library(scree_postproc_core STATIC
+  command_line.cpp
+  frame_series.cpp
+  particle_view.cpp
+  particle_filter.cpp
+  pvd_collection.cpp
+  vtk_particles.cpp
+  vtk_conversion.cpp
+  vtk_command.cpp)
+target_include_directories(scree_postproc_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(scree_postproc_core PUBLIC scree_io scree_physics ${VTK_LIBRARIES})
+target_compile_options(scree_postproc_core PRIVATE -Wall -Wextra)
+
+add_executable(scree-postproc main.cpp)
+target_link_libraries(scree-postproc PRIVATE scree_postproc_core)
+vtk_module_autoinit(TARGETS scree-postproc scree_postproc_core MODULES ${VTK_LIBRARIES})

@@ -1,0 +1,68 @@
+// `scree-postproc vtk`: the command line of convert_frames_to_vtk.
+#include <iostream>
+#include <stdexcept>
+
+#include "postproc/command_line.hpp"
+#include "postproc/subcommands.hpp"
+#include "postproc/vtk_conversion.hpp"
+
+namespace scree::postproc {
+
+int run_vtk_command(const std::vector<std::string>& arguments) {
+  const CommandLine line(arguments, {{"--out", 1},
+                                     {"--types", 1},
+                                     {"--region", 6},
+                                     {"--every", 1},
+                                     {"--compression", 1},
+                                     {"--force", 0},
+                                     {"--quiet", 0},
+                                     {"--help", 0}});
+  if (line.has("--help")) {
+    std::cout << "scree-postproc vtk OUTPUT_DIR [--out DIR] [--types fluid,boundary,body]\n"
+                 "    [--region xmin ymin zmin xmax ymax zmax] [--every N]\n"
+                 "    [--compression none|zlib|lz4] [--force] [--quiet]\n"
+                 "One .vtp per frame (appended raw binary) and particles.pvd in DIR\n"
+                 "(default OUTPUT_DIR/vtk). Frames whose .vtp is newer are kept unless --force.\n";
+    return 0;
+  }
+  if (line.positional().size() != 1) {
+    throw std::invalid_argument("give exactly one OUTPUT_DIR (the solver output folder)");
+  }
+  VtkConversionOptions options;
+  options.output_directory = line.positional()[0];
+  options.destination = line.text("--out", "");
+  if (line.has("--types"))
+    options.filter.keep_type = parse_particle_types(line.text("--types", ""));
+  if (line.has("--region")) {
+    const std::vector<double> region = line.numbers("--region");
+    options.filter.has_region = true;
+    for (int axis = 0; axis < 3; ++axis) {
+      options.filter.region_min[axis] = region[axis];
+      options.filter.region_max[axis] = region[axis + 3];
+      if (region[axis] > region[axis + 3]) {
+        throw std::invalid_argument("--region: min above max on axis " +
+                                    std::string(1, "xyz"[axis]));
+      }
+    }
+  }
+  const double every = line.number("--every", 1.0);
+  if (every < 1.0 || every != static_cast<double>(static_cast<std::uint64_t>(every))) {
+    throw std::invalid_argument("--every: give a whole number >= 1");
+  }
+  options.every = static_cast<std::uint64_t>(every);
+  options.compression = parse_vtk_compression(line.text("--compression", "none"));
+  options.force = line.has("--force");
+
+  const VtkConversionReport report =
+      convert_frames_to_vtk(options, line.has("--quiet") ? nullptr : &std::cout);
+  for (const std::string& name : report.missing_names)
+    std::cerr << "scree-postproc vtk: " << name << " is missing (gap in the numbering)\n";
+  for (const std::string& problem : report.damaged)
+    std::cerr << "scree-postproc vtk: skipped " << problem << "\n";
+  std::cout << "vtk: " << report.converted << " converted, " << report.up_to_date << " up to date, "
+            << report.damaged.size() << " damaged, " << report.missing_names.size() << " missing; "
+            << report.pvd_path << " lists " << report.collection_size << " frames\n";
+  return report.damaged.empty() && report.missing_names.empty() ? 0 : 1;
+}
+
+}  // namespace scree::postproc

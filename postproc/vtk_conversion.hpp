@@ -1,0 +1,43 @@
+// `scree-postproc vtk`: every frame of a solver output folder to one .vtp, plus a .pvd
+// collection with the physical times. Incremental: a .vtp newer than its frame (and written with
+// the same settings) is kept; a missing or damaged frame is named and skipped, and whatever was
+// converted from it before is kept in the collection.
+#pragma once
+
+#include <cstdint>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "postproc/particle_filter.hpp"
+#include "postproc/vtk_particles.hpp"
+
+namespace scree::postproc {
+
+struct VtkConversionOptions {
+  std::string output_directory;  // the solver output folder (frames/)
+  std::string destination;       // where .vtp/.pvd go; default OUTPUT_DIR/vtk
+  ParticleFilter filter;
+  std::uint64_t every = 1;  // frames whose index is a multiple of this
+  VtkCompression compression = VtkCompression::none;
+  bool force = false;                   // convert even frames whose .vtp is up to date
+  std::string base_name = "particles";  // particles_NNNNNN.vtp, particles.pvd
+};
+
+struct VtkConversionReport {
+  std::uint64_t converted = 0;
+  std::uint64_t up_to_date = 0;            // kept, not converted again
+  std::vector<std::string> damaged;        // "frame_000003.bin: <reason>"
+  std::vector<std::string> missing_names;  // gaps in the frame numbering
+  std::string pvd_path;
+  std::uint64_t collection_size = 0;  // DataSet entries in the .pvd
+};
+
+// "particles_000042.vtp"
+std::string vtp_file_name(const std::string& base_name, std::uint64_t frame_index);
+
+// Runs the conversion; `log` (may be null) gets one line per frame. Throws std::runtime_error
+// for problems that stop everything (no frames folder, cannot write the destination).
+VtkConversionReport convert_frames_to_vtk(const VtkConversionOptions& options, std::ostream* log);
+
+}  // namespace scree::postproc
