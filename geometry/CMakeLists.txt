@@ -28,3 +28,9 @@ target_link_libraries(scree_geometry
   PRIVATE assimp::assimp CGAL::CGAL OpenVDB::openvdb)
 # Hole fairing (triangulate_refine_and_fair_hole) needs CGAL's Eigen sparse solver.
 target_compile_definitions(scree_geometry PRIVATE CGAL_EIGEN3_ENABLED)
+
+# The benchmark lives in bench/geometry; the root CMakeLists.txt does not descend into bench/,
+# so it is added from here (built, never run by ctest).
+if(EXISTS ${PROJECT_SOURCE_DIR}/bench/geometry/CMakeLists.txt)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/bench/geometry ${CMAKE_BINARY_DIR}/bench/geometry)
+endif()

@@ -41,7 +41,9 @@ void print_repair_report(const RepairReport& r, std::ostream& out) {
       << " (input: " << r.non_manifold_edges_before << " non-manifold edges, "
       << r.non_manifold_vertices_split << " vertices split)\n";
   out << "self-intersections:   "
-      << (r.closed ? std::to_string(r.self_intersecting_pairs) + " pairs" : "not checked (open)")
+      << (r.closed ? std::to_string(r.self_intersecting_pairs) + " pairs remain, " +
+                         std::to_string(r.self_intersections_removed) + " removed"
+                   : std::string("not checked (open)"))
       << '\n';
   out << "orientation:          " << r.inconsistent_edges_before
       << " inconsistent edges in the input, " << r.faces_flipped << " faces flipped\n";

@@ -123,6 +123,16 @@ ImportedMesh import_mesh(const std::string& path, const ImportOptions& options) 
       result.line_endings_normalised
           ? importer.ReadFileFromMemory(bytes.data(), bytes.size(), flags, extension.c_str())
           : importer.ReadFile(path, flags);
+  const std::string point_cloud_advice =
+      "Scree needs a closed triangle surface: reconstruct one (e.g. screened Poisson in MeshLab "
+      "or CloudCompare) and export it as STL, PLY or OBJ";
+  if (scene == nullptr &&
+      std::string(importer.GetErrorString()).find("no faces") != std::string::npos) {
+    // assimp's validation rejects meshes without faces: a point cloud.
+    throw import_error(path, std::string("contains no triangles (assimp: ") +
+                                 importer.GetErrorString() + "), a point cloud? " +
+                                 point_cloud_advice);
+  }
   if (scene == nullptr) {
     throw import_error(path, std::string("assimp cannot read it (") + importer.GetErrorString() +
                                  "); check that the file is a complete STL, OBJ or PLY");
@@ -163,12 +173,9 @@ ImportedMesh import_mesh(const std::string& path, const ImportOptions& options) 
     }
   }
   if (result.mesh.triangles.empty()) {
-    throw import_error(
-        path, "contains no triangles (" + std::to_string(point_count) + " vertices in " +
-                  std::to_string(result.source_meshes) +
-                  " meshes: a point cloud?); Scree needs a closed triangle surface: reconstruct "
-                  "one (e.g. screened Poisson in MeshLab or CloudCompare) and export it as STL, "
-                  "PLY or OBJ");
+    throw import_error(path, "contains no triangles (" + std::to_string(point_count) +
+                                 " vertices in " + std::to_string(result.source_meshes) +
+                                 " meshes: a point cloud?); " + point_cloud_advice);
   }
   apply_placement(options.placement, result.mesh);
   return result;

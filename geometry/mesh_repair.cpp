@@ -9,6 +9,7 @@
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/repair_degeneracies.h>
+#include <CGAL/Polygon_mesh_processing/repair_self_intersections.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Polygon_mesh_processing/stitch_borders.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
@@ -17,7 +18,9 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <iterator>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -98,6 +101,24 @@ Soup make_soup(const Mesh& mesh, RepairReport& report) {
       continue;
     }
     soup.triangles.push_back(t);
+  }
+  // Drop vertices no face uses (a halfedge mesh cannot hold isolated vertices).
+  std::vector<int> compact(soup.vertices.size(), -1);
+  std::vector<Eigen::Vector3d> used;
+  for (Triangle& t : soup.triangles) {
+    for (int& corner : t) {
+      if (compact[corner] < 0) {
+        compact[corner] = static_cast<int>(used.size());
+        used.push_back(soup.vertices[corner]);
+      }
+      corner = compact[corner];
+    }
+  }
+  report.unused_vertices_removed = soup.vertices.size() - used.size();
+  soup.vertices.swap(used);
+  soup.index_of_position.clear();
+  for (std::size_t v = 0; v < soup.vertices.size(); ++v) {
+    soup.index_of_position.emplace(key_of(soup.vertices[v]), static_cast<int>(v));
   }
   // Edge statistics: faces per undirected edge and per direction.
   std::map<std::pair<int, int>, std::array<int, 2>> edges;  // (min, max) -> {forward, backward}
@@ -198,6 +219,46 @@ void fill_small_holes(SurfaceMesh& mesh, const RepairOptions& options, RepairRep
   }
 }
 
+// Local self-intersections of scans (a fold of a few triangles) are removed by CGAL's
+// remeshing of the intersecting patches (PMP::experimental::remove_self_intersections, which
+// removes the faces around each intersection and refills the hole, smoothing when possible).
+// The result is accepted only when it is closed, free of intersections, and encloses the same
+// volume within RepairOptions::maximum_self_intersection_volume_change: a fold is local, two
+// interpenetrating solids are not.
+void remove_local_self_intersections(SurfaceMesh& surface, const RepairOptions& options,
+                                     RepairReport& report) {
+  SurfaceMesh candidate = surface;
+  const double volume_before = std::abs(PMP::volume(surface));
+  bool removed = false;
+  try {
+    removed = PMP::experimental::remove_self_intersections(candidate);
+  } catch (const std::exception&) {
+    removed = false;
+  }
+  candidate.collect_garbage();
+  if (!removed || !CGAL::is_closed(candidate) || PMP::does_self_intersect(candidate)) {
+    report.lines.push_back("could not remove the " +
+                           std::to_string(report.self_intersecting_pairs) +
+                           " self-intersecting pairs by local remeshing");
+    return;
+  }
+  const double change = std::abs(std::abs(PMP::volume(candidate)) - volume_before) /
+                        std::max(volume_before, std::numeric_limits<double>::min());
+  if (change > options.maximum_self_intersection_volume_change) {
+    report.lines.push_back("removing the " + std::to_string(report.self_intersecting_pairs) +
+                           " self-intersecting pairs would change the volume by " +
+                           format_number(100.0 * change) + " %: not a local fold, not done");
+    return;
+  }
+  report.self_intersections_removed = report.self_intersecting_pairs;
+  report.self_intersecting_pairs = 0;
+  report.self_intersecting = false;
+  report.lines.push_back("removed " + std::to_string(report.self_intersections_removed) +
+                         " self-intersecting pairs by local remeshing (volume changed by " +
+                         format_number(100.0 * change) + " %)");
+  surface = std::move(candidate);
+}
+
 // Counts faces of `mesh` whose orientation differs from the face on the same three vertices
 // in the welded input.
 std::size_t count_flipped(const SurfaceMesh& mesh, const Soup& soup) {
@@ -274,6 +335,10 @@ RepairResult check_and_repair_mesh(const Mesh& input, const std::string& name,
   if (report.vertices_joined > 0) {
     say("joined " + std::to_string(report.vertices_joined) + " vertices at identical positions");
   }
+  if (report.unused_vertices_removed > 0) {
+    say("dropped " + std::to_string(report.unused_vertices_removed) +
+        " vertices that no face uses");
+  }
   if (report.degenerate_faces_removed > 0) {
     say("removed " + std::to_string(report.degenerate_faces_removed) +
         " degenerate faces (a vertex repeated)");
@@ -319,6 +384,7 @@ RepairResult check_and_repair_mesh(const Mesh& input, const std::string& name,
 
   std::string open_description;
   fill_small_holes(surface, options, report, open_description);
+  surface.collect_garbage();  // index-based property maps below need contiguous indices
   report.closed = CGAL::is_closed(surface);
   report.manifold = true;  // by construction: the soup was split into a halfedge mesh
 
@@ -327,6 +393,9 @@ RepairResult check_and_repair_mesh(const Mesh& input, const std::string& name,
     PMP::self_intersections(surface, std::back_inserter(pairs));
     report.self_intersecting_pairs = pairs.size();
     report.self_intersecting = !pairs.empty();
+    if (report.self_intersecting && options.repair_self_intersections) {
+      remove_local_self_intersections(surface, options, report);
+    }
     if (!report.self_intersecting) {
       PMP::orient_to_bound_a_volume(surface);
     }
@@ -351,7 +420,8 @@ RepairResult check_and_repair_mesh(const Mesh& input, const std::string& name,
   } else if (report.self_intersecting) {
     report.problem =
         std::to_string(report.self_intersecting_pairs) +
-        " pairs of triangles intersect each other, so inside and outside are ambiguous; remove "
+        " pairs of triangles intersect or touch each other (solids that share only an edge or a "
+        "vertex touch), so inside and outside are ambiguous; remove "
         "the self-intersections in a mesh editor (e.g. MeshLab 'Select Self Intersecting Faces' "
         "then re-close, or a boolean union in Blender) and try again";
   } else if (!(report.volume > 0.0)) {

@@ -14,9 +14,13 @@
 //     holes in meshes", with triangulate_hole as a fallback). A hole is "small" when the area
 //     of its fan triangulation is at most RepairOptions::maximum_hole_area_fraction of the
 //     surface: a missing face or two of a scan, not a missing side of an open surface;
-//  5. every closed component is oriented to bound a volume (PMP::orient_to_bound_a_volume).
-// What is refused: surfaces still open after step 4, self-intersections (a volume is not
-// defined by them; CGAL's autorefinement is experimental in 5.5), non-positive volume.
+//  5. local self-intersections (folds of a few triangles, common in scans) are remeshed away
+//     with PMP::experimental::remove_self_intersections, accepted only if the result is
+//     closed, intersection-free and keeps the volume within 1 %;
+//  6. every closed component is oriented to bound a volume (PMP::orient_to_bound_a_volume).
+// What is refused: surfaces still open after step 4, self-intersections that step 5 cannot
+// remove locally (interpenetrating or touching solids: a volume is not defined by them),
+// non-positive volume.
 #pragma once
 
 #include <cstddef>
@@ -30,6 +34,10 @@ namespace scree::geometry {
 struct RepairOptions {
   bool fill_holes = true;
   double maximum_hole_area_fraction = 0.05;  ///< of the surface area, per hole
+  /// Remove local self-intersections (folds of a few triangles in scans) by remeshing them,
+  /// accepted only when the enclosed volume changes by at most the fraction below.
+  bool repair_self_intersections = true;
+  double maximum_self_intersection_volume_change = 0.01;
 };
 
 struct RepairReport {
@@ -43,6 +51,7 @@ struct RepairReport {
   double signed_volume_before = 0.0;          ///< m³, negative when the normals point inward
   // What was done.
   std::size_t vertices_joined = 0;
+  std::size_t unused_vertices_removed = 0;  ///< vertices no face refers to
   std::size_t degenerate_faces_removed = 0;
   std::size_t duplicate_faces_removed = 0;
   std::size_t non_manifold_vertices_split = 0;
@@ -50,7 +59,8 @@ struct RepairReport {
   std::size_t holes_found = 0;
   std::size_t holes_filled = 0;
   std::size_t triangles_added = 0;
-  std::size_t faces_flipped = 0;  ///< input faces whose orientation was reversed
+  std::size_t self_intersections_removed = 0;  ///< intersecting pairs remeshed away
+  std::size_t faces_flipped = 0;               ///< input faces whose orientation was reversed
   // The result.
   std::size_t triangles_after = 0;
   std::size_t vertices_after = 0;

@@ -6,6 +6,7 @@
 #include <openvdb/tools/MeshToVolume.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <mutex>
@@ -28,7 +29,13 @@ std::string format_number(double value) {
 // distances are in units of dp. Mesh vertices are mapped to index space in double precision
 // first (x − origin) / dp − 1/2, so that coordinates far from the origin lose no accuracy
 // before OpenVDB's single-precision input; the grid transform is then the identity.
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 struct LevelSet {
+  double seconds_level_set = 0.0;
+  double seconds_interior_mask = 0.0;
   openvdb::FloatGrid::Ptr distance;
   openvdb::BoolGrid::Ptr interior;
   std::size_t interior_count = 0;
@@ -73,8 +80,11 @@ LevelSet build_level_set(const Mesh& mesh, const Lattice& lattice, float exterio
       openvdb::math::Transform::createLinearTransform(1.0);
 
   LevelSet level_set;
+  auto start = std::chrono::steady_clock::now();
   level_set.distance = openvdb::tools::meshToSignedDistanceField<openvdb::FloatGrid>(
       *identity, points, triangles, no_quads, exterior_band, interior_band);
+  level_set.seconds_level_set = seconds_since(start);
+  start = std::chrono::steady_clock::now();
   level_set.interior = openvdb::tools::sdfInteriorMask(*level_set.distance, 0.0f);
   level_set.interior_count = level_set.interior->tree().activeVoxelCount();
 
@@ -90,6 +100,7 @@ LevelSet build_level_set(const Mesh& mesh, const Lattice& lattice, float exterio
   const double cell_volume = lattice.spacing * lattice.spacing * lattice.spacing;
   level_set.level_set_volume = (double(level_set.interior_count) + correction) * cell_volume;
   level_set.mesh_volume = mesh_volume(mesh);
+  level_set.seconds_interior_mask = seconds_since(start);
 
   if (!(level_set.mesh_volume > 0.0)) {
     throw std::runtime_error("voxelize '" + name + "': the mesh encloses a non-positive volume (" +
@@ -140,6 +151,9 @@ VoxelizeResult voxelize_mesh(const Mesh& mesh, const Lattice& lattice,
   result.count_relative_error =
       std::abs(result.count_volume - result.mesh_volume) / result.mesh_volume;
 
+  result.seconds_level_set = level_set.seconds_level_set;
+  result.seconds_interior_mask = level_set.seconds_interior_mask;
+  const auto start = std::chrono::steady_clock::now();
   auto take = [&](const openvdb::Coord& coord) {
     const LatticeIndex index{coord.x(), coord.y(), coord.z()};
     result.indices.push_back(index);
@@ -161,6 +175,7 @@ VoxelizeResult voxelize_mesh(const Mesh& mesh, const Lattice& lattice,
       if (selected) take(voxel.getCoord());
     }
   }
+  result.seconds_points = seconds_since(start);
   if (level_set.interior_count == 0 || result.indices.empty()) {
     throw std::runtime_error("voxelize '" + name +
                              "': no lattice point of dp = " + format_number(lattice.spacing) +

@@ -54,6 +54,10 @@ struct VoxelizeResult {
   double level_set_volume = 0.0;           ///< V_ls above, m³
   double level_set_relative_error = 0.0;   ///< |V_ls − V_mesh| / V_mesh (the guard's measure)
   double count_relative_error = 0.0;       ///< |count_volume − V_mesh| / V_mesh (reported)
+  // Wall-clock seconds per phase, for benchmarks.
+  double seconds_level_set = 0.0;      ///< meshToSignedDistanceField
+  double seconds_interior_mask = 0.0;  ///< sdfInteriorMask, counts, level-set volume
+  double seconds_points = 0.0;         ///< voxelizeActiveTiles and the point list
 };
 
 /// Voxelizes a closed, outward-oriented mesh (see repair_mesh) onto `lattice`. Throws

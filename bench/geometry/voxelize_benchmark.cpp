@@ -62,7 +62,8 @@ int main(int argc, char** argv) {
   std::printf("|%s|%s|%s|%s\n", std::string(36, '-').c_str(), std::string(11, '-').c_str(),
               std::string(11, '-').c_str(), std::string(8, '-').c_str());
   Clock clock, total;
-  const Mesh sphere = make_uv_sphere(radius, longitude, latitude, Eigen::Vector3d(0.013, -0.021, 0.007));
+  const Mesh sphere =
+      make_uv_sphere(radius, longitude, latitude, Eigen::Vector3d(0.013, -0.021, 0.007));
   row("make sphere mesh", clock.lap(), std::to_string(sphere.triangles.size()) + " triangles");
 
   const std::filesystem::path file =

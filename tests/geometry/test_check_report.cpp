@@ -41,8 +41,8 @@ TEST_CASE("check reports filled holes and refusals", "[geometry][check]") {
   write_obj(directory.file("open.obj"), box);
   std::ostringstream refused;
   CHECK(run_mesh_check(directory.file("open.obj"), "m", refused) == 1);
-  CHECK_THAT(refused.str(), Catch::Contains("usable:               no") &&
-                                Catch::Contains("surface is open"));
+  CHECK_THAT(refused.str(),
+             Catch::Contains("usable:               no") && Catch::Contains("surface is open"));
 
   std::ostringstream unreadable;
   CHECK(run_mesh_check(directory.file("missing.stl"), "m", unreadable) == 2);

@@ -23,8 +23,7 @@ TEST_CASE("mesh mass properties of a box are exact", "[geometry][mass]") {
   CHECK(std::abs(p.inertia_about_centre(1, 2)) < 1e-9 * mass);
 }
 
-TEST_CASE("mesh inertia rotates as R I R^T and is independent of translation",
-          "[geometry][mass]") {
+TEST_CASE("mesh inertia rotates as R I R^T and is independent of translation", "[geometry][mass]") {
   const Mesh box = make_box(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 2, 3));
   Mesh placed = box;
   Placement placement;
@@ -35,10 +34,8 @@ TEST_CASE("mesh inertia rotates as R I R^T and is independent of translation",
   const MassProperties moved = mesh_mass_properties(placed);
   const Eigen::Matrix3d rotation = rotation_matrix(placement.rotation_degrees);
   CHECK(moved.volume == Approx(6.0).epsilon(1e-10));
-  CHECK((moved.centre_of_mass - apply_placement(placement, original.centre_of_mass)).norm() <
-        1e-9);
-  const Eigen::Matrix3d expected =
-      rotation * original.inertia_about_centre * rotation.transpose();
+  CHECK((moved.centre_of_mass - apply_placement(placement, original.centre_of_mass)).norm() < 1e-9);
+  const Eigen::Matrix3d expected = rotation * original.inertia_about_centre * rotation.transpose();
   CHECK((moved.inertia_about_centre - expected).norm() < 1e-8 * expected.norm());
 }
 

@@ -156,7 +156,6 @@ TEST_CASE("point clouds, empty and missing files are refused with the file's nam
   }
   SECTION("garbage") {
     std::ofstream(directory.file("garbage.ply")) << "this is not a mesh\n";
-    CHECK_THROWS_WITH(import_mesh(directory.file("garbage.ply")),
-                      Catch::Contains("garbage.ply"));
+    CHECK_THROWS_WITH(import_mesh(directory.file("garbage.ply")), Catch::Contains("garbage.ply"));
   }
 }

@@ -9,7 +9,9 @@ using namespace scree::geometry;
 
 namespace {
 
-Mesh unit_cube() { return make_box(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 1, 1)); }
+Mesh unit_cube() {
+  return make_box(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 1, 1));
+}
 
 }  // namespace
 
@@ -33,11 +35,10 @@ TEST_CASE("a small hole is filled", "[geometry][repair]") {
   const Mesh sphere = make_icosphere(1.0, 3);
   Mesh holed = sphere;
   // Remove the five faces around vertex 0 (valence 5): a pentagonal hole.
-  holed.triangles.erase(std::remove_if(holed.triangles.begin(), holed.triangles.end(),
-                                       [](const Triangle& t) {
-                                         return t[0] == 0 || t[1] == 0 || t[2] == 0;
-                                       }),
-                        holed.triangles.end());
+  holed.triangles.erase(
+      std::remove_if(holed.triangles.begin(), holed.triangles.end(),
+                     [](const Triangle& t) { return t[0] == 0 || t[1] == 0 || t[2] == 0; }),
+      holed.triangles.end());
   REQUIRE(holed.triangles.size() == sphere.triangles.size() - 5);
   const RepairResult result = check_and_repair_mesh(holed, "holed sphere");
   const RepairReport& r = result.report;
@@ -75,7 +76,7 @@ TEST_CASE("flipped faces are turned outward", "[geometry][repair]") {
 
 TEST_CASE("duplicated and degenerate faces are removed", "[geometry][repair]") {
   Mesh cube = unit_cube();
-  cube.triangles.push_back(cube.triangles[2]);                                         // same
+  cube.triangles.push_back(cube.triangles[2]);  // same
   cube.triangles.push_back({cube.triangles[4][0], cube.triangles[4][2], cube.triangles[4][1]});
   cube.triangles.push_back({3, 3, 5});  // a repeated vertex
   // A vertex duplicated at the same position, used by one face: joined, not a border.
@@ -137,8 +138,8 @@ TEST_CASE("an open surface is refused, not papered over", "[geometry][repair]") 
     CHECK(result.report.holes_found == 1);
     CHECK(result.report.holes_filled == 0);
     CHECK_FALSE(result.report.usable);
-    CHECK_THROWS_WITH(repair_mesh(box, "open box"), Catch::Contains("open box") &&
-                                                        Catch::Contains("surface is open"));
+    CHECK_THROWS_WITH(repair_mesh(box, "open box"),
+                      Catch::Contains("open box") && Catch::Contains("surface is open"));
     SECTION("unless the limit is raised on purpose") {
       RepairOptions options;
       options.maximum_hole_area_fraction = 0.5;

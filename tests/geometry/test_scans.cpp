@@ -1,6 +1,7 @@
 // Real scans from ${SCREE_SHARED_DIR}/data/scans (see its SOURCES.md), when present: every scan
 // loads, is closed after repair, voxelizes, and its voxel volume matches its mesh volume
-// within 2 % at 20 particles across its smallest extent. Units: a name with "_mm" is in mm.
+// within 2 % at 20 particles across its smallest extent. Units: a name with "_mm" is in mm,
+// the others are read as metres (the grains' units are not stated; their size is not checked).
 #include <catch2/catch.hpp>
 #include <filesystem>
 
@@ -54,10 +55,14 @@ TEST_CASE("every real scan loads, closes, voxelizes and keeps its volume", "[geo
     CHECK(report.manifold);
     CHECK_FALSE(report.self_intersecting);
     CHECK(report.volume > 0.0);
-    // Stones and boulders: between a centimetre and a few metres once in metres.
     const Eigen::Vector3d extent = report.bounding_box.extent();
-    CHECK(extent.maxCoeff() > 0.005);
-    CHECK(extent.maxCoeff() < 5.0);
+    // Where SOURCES.md states the size, check it (the grains' units are not stated).
+    if (name == "boulder_SP2A.stl") CHECK(report.volume == Approx(0.41).epsilon(0.03));
+    if (name == "boulder_SP3A.stl") CHECK(report.volume == Approx(0.20).epsilon(0.03));
+    if (name.rfind("stone_E", 0) == 0) {  // hand-to-boulder stones in m and mm
+      CHECK(extent.maxCoeff() > 0.02);
+      CHECK(extent.maxCoeff() < 5.0);
+    }
 
     Lattice lattice;
     lattice.spacing = extent.minCoeff() / 20.0;
