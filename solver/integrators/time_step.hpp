@@ -21,4 +21,19 @@ inline double stable_time_step(const TimeStepInputs& inputs, double smoothing_le
   return cfl_number * (force_step < acoustic_step ? force_step : acoustic_step);
 }
 
+// The dt a backend uses: DtIni caps the very first step of a run (t = 0, so a restart takes the
+// same steps), DtMin is the floor; `clamped` is set when the constraints asked for less than
+// DtMin (also when they gave NaN).
+inline double bounded_time_step(double stable_step, double time, double dt_initial, double dt_min,
+                                bool& clamped) {
+  double dt = stable_step;
+  if (time == 0.0 && dt_initial > 0 && dt_initial < dt) dt = dt_initial;
+  clamped = false;
+  if (!(dt >= dt_min)) {
+    dt = dt_min;
+    clamped = true;
+  }
+  return dt;
+}
+
 }  // namespace scree

@@ -1,0 +1,465 @@
+// The CUDA backend (see cuda_backend.hpp). One step, as in the OpenMP backend:
+//   1. sort by cell: keys = cell index (flagged particles last), CUB radix sort over the bits the
+//      cell count needs, cell table from the sorted keys, gather every array into cell order;
+//   2. rates at the start state (compute_fluid_rates) and the dt maxima (CUB block reduction);
+//   3. dt on the host (stable_time_step, bounded_time_step);
+//   4. symplectic: predictor, then the half-step rates fused with the corrector and the particle
+//      checks; Verlet: the update fused with the checks;
+//   5. the step's counters read back; lost particles and NaN reported as the CPU backend does.
+// Memory per particle (symplectic): two state buffers of double3 position + float4 velocity/
+// density (80 B; the second one is the sort target, the rates buffer and the half step in turn),
+// kind and id (8 B), four 32-bit sort arrays (16 B; two of them are the kind/id sort targets),
+// one status byte: 105 B, plus 16 B for Verlet's previous velocity/density.
+#include <cuda_runtime.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cub/device/device_radix_sort.cuh>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "solver/backend/cuda/cuda_backend.hpp"
+#include "solver/backend/cuda/cuda_check.hpp"
+#include "solver/backend/cuda/device_buffer.hpp"
+#include "solver/backend/cuda/phase_timer.hpp"
+#include "solver/backend/cuda/step_kernels.cuh"
+#include "solver/integrators/time_step.hpp"
+#include "solver/physics/kernels/cubic_spline.hpp"
+#include "solver/physics/kernels/wendland_c2.hpp"
+
+namespace scree {
+
+namespace {
+
+using cuda::DeviceBuffer;
+
+constexpr std::size_t kStateBytes = sizeof(Vector3d) + sizeof(float4);
+
+std::size_t per_particle_bytes(const SolverSettings& settings) {
+  std::size_t bytes = 2 * kStateBytes + 2 * sizeof(std::uint32_t) + 4 * sizeof(std::uint32_t) +
+                      sizeof(std::uint8_t);
+  if (settings.step_algorithm == StepAlgorithm::verlet) bytes += sizeof(float4);
+  return bytes;
+}
+
+int key_bits(std::uint32_t cell_count) {  // keys go up to cell_count (the flagged particles)
+  int bits = 1;
+  while (bits < 32 && (std::uint64_t{1} << bits) <= cell_count) ++bits;
+  return bits;
+}
+
+std::size_t sort_scratch_bytes(std::size_t count, std::uint32_t cell_count) {
+  const int items = static_cast<int>(std::min<std::size_t>(
+      std::max<std::size_t>(count, 1), static_cast<std::size_t>(std::numeric_limits<int>::max())));
+  cub::DoubleBuffer<std::uint32_t> keys(nullptr, nullptr);
+  cub::DoubleBuffer<std::uint32_t> values(nullptr, nullptr);
+  std::size_t bytes = 0;
+  SCREE_CUDA_CHECK(cub::DeviceRadixSort::SortPairs(nullptr, bytes, keys, values, items, 0,
+                                                   key_bits(cell_count)));
+  return bytes;
+}
+
+std::string gibibytes(std::size_t bytes) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.2f GiB",
+                static_cast<double>(bytes) / (1024.0 * 1024 * 1024));
+  return text;
+}
+
+std::string device_name() {
+  int device = 0;
+  cudaDeviceProp properties{};
+  if (cudaGetDevice(&device) != cudaSuccess ||
+      cudaGetDeviceProperties(&properties, device) != cudaSuccess) {
+    return "the GPU";
+  }
+  return properties.name;
+}
+
+class CudaBackend final : public Backend {
+ public:
+  explicit CudaBackend(const SolverSettings& settings)
+      : settings_(settings), limits_(make_particle_limits(settings)) {
+    if (cuda_device_count() == 0) {
+      throw std::runtime_error(
+          "--backend gpu: no usable CUDA device (cudaGetDeviceCount found "
+          "none); use --backend cpu");
+    }
+    const char* timing_file = std::getenv("SCREE_CUDA_PHASE_TIMES");
+    if (timing_file && *timing_file) timer_.enable(timing_file);
+  }
+
+  std::string name() const override { return "cuda (" + device_name() + ")"; }
+
+  void load(const ParticleState& state) override {
+    const std::size_t count = state.size();
+    if (count > std::numeric_limits<std::int32_t>::max()) {
+      throw std::invalid_argument("the CUDA backend takes at most 2^31-1 particles, got " +
+                                  std::to_string(count));
+    }
+    allocate(count);
+    count_ = static_cast<std::uint32_t>(count);
+    if (count == 0) return;
+    std::vector<float4> packed(count);
+    for (std::size_t i = 0; i < count; ++i) {
+      packed[i] = make_float4(state.velocity[i].x, state.velocity[i].y, state.velocity[i].z,
+                              state.density[i]);
+    }
+    upload(position_.data(), state.position.data(), count);
+    upload(velocity_density_.data(), packed.data(), count);
+    upload(kind_.data(), state.kind.data(), count);
+    upload(id_.data(), state.id.data(), count);
+    if (verlet()) {
+      const bool has_previous = !state.previous_velocity.empty();
+      for (std::size_t i = 0; i < count; ++i) {
+        const Vector3f& v = has_previous ? state.previous_velocity[i] : state.velocity[i];
+        const float rho = has_previous ? state.previous_density[i] : state.density[i];
+        packed[i] = make_float4(v.x, v.y, v.z, rho);
+      }
+      upload(previous_.data(), packed.data(), count);
+    }
+    SCREE_CUDA_CHECK(cudaMemset(flags_.data(), 0, count));
+  }
+
+  void store(ParticleState& state) const override {
+    const std::size_t count = count_;
+    state.resize(count, verlet());
+    if (count == 0) return;
+    std::vector<float4> packed(count);
+    download(state.position.data(), position_.data(), count);
+    download(packed.data(), velocity_density_.data(), count);
+    download(state.kind.data(), kind_.data(), count);
+    download(state.id.data(), id_.data(), count);
+    for (std::size_t i = 0; i < count; ++i) {
+      state.velocity[i] = {packed[i].x, packed[i].y, packed[i].z};
+      state.density[i] = packed[i].w;
+    }
+    if (verlet()) {
+      download(packed.data(), previous_.data(), count);
+      for (std::size_t i = 0; i < count; ++i) {
+        state.previous_velocity[i] = {packed[i].x, packed[i].y, packed[i].z};
+        state.previous_density[i] = packed[i].w;
+      }
+    }
+  }
+
+  std::size_t particle_count() const override { return count_; }
+
+  double bytes_per_particle() const override {
+    return capacity_ > 0 ? static_cast<double>(allocated_bytes_) / static_cast<double>(capacity_)
+                         : 0.0;
+  }
+
+  StepReport step(double time, std::uint64_t step_index) override {
+    StepReport report;
+    timer_.begin_step();
+    sort_by_cell();
+    FluidModel model = settings_.model;
+    model.gravity = gravity_at(settings_, time);
+    model.density_diffusion.gravity = model.gravity;
+    const auto h = static_cast<float>(settings_.smoothing_length);
+    if (settings_.kernel == KernelType::wendland_c2) {
+      advance(model, WendlandC2Kernel::make(h, settings_.dimensions), time, step_index, report);
+    } else {
+      advance(model, CubicSplineKernel::make(h, settings_.dimensions), time, step_index, report);
+    }
+    report_checks(time + report.time_step, report);
+    timer_.mark("report");
+    timer_.end_step();
+    return report;
+  }
+
+ private:
+  bool verlet() const { return settings_.step_algorithm == StepAlgorithm::verlet; }
+
+  template <class T>
+  static void upload(T* device, const T* host, std::size_t count) {
+    SCREE_CUDA_CHECK(cudaMemcpy(device, host, count * sizeof(T), cudaMemcpyHostToDevice));
+  }
+  template <class T>
+  static void download(T* host, const T* device, std::size_t count) {
+    SCREE_CUDA_CHECK(cudaMemcpy(host, device, count * sizeof(T), cudaMemcpyDeviceToHost));
+  }
+
+  void allocate(std::size_t count) {
+    const CudaMemoryPlan plan = plan_cuda_memory(count, settings_);  // throws when short
+    release_all();
+    try {
+      position_.allocate(count, &allocated_bytes_);
+      other_position_.allocate(count, &allocated_bytes_);
+      velocity_density_.allocate(count, &allocated_bytes_);
+      other_velocity_density_.allocate(count, &allocated_bytes_);
+      kind_.allocate(count, &allocated_bytes_);
+      id_.allocate(count, &allocated_bytes_);
+      for (auto& scratch : scratch_) scratch.allocate(count, &allocated_bytes_);
+      flags_.allocate(count, &allocated_bytes_);
+      if (verlet()) previous_.allocate(count, &allocated_bytes_);
+      cell_begin_.allocate(settings_.grid.cell_count() + 1, &allocated_bytes_);
+      sort_scratch_.allocate(
+          std::max<std::size_t>(sort_scratch_bytes(count, settings_.grid.cell_count()), 1),
+          &allocated_bytes_);
+      counters_.allocate(1, &allocated_bytes_);
+      listed_count_.allocate(1, &allocated_bytes_);
+    } catch (const std::runtime_error& error) {
+      release_all();
+      throw CudaOutOfMemoryError("GPU memory: allocating " + gibibytes(plan.total_bytes) + " for " +
+                                     std::to_string(count) + " particles failed although " +
+                                     gibibytes(plan.free_bytes) + " were reported free (" +
+                                     error.what() + "); run fewer particles",
+                                 0);
+    }
+    capacity_ = count;
+  }
+
+  void release_all() {
+    for (auto* buffer : {&position_, &other_position_}) buffer->release();
+    for (auto* buffer : {&velocity_density_, &other_velocity_density_, &previous_})
+      buffer->release();
+    for (auto* buffer : {&kind_, &id_, &cell_begin_, &listed_count_}) buffer->release();
+    for (auto& scratch : scratch_) scratch.release();
+    flags_.release();
+    sort_scratch_.release();
+    counters_.release();
+    capacity_ = 0;
+  }
+
+  void sort_by_cell() {
+    const std::uint32_t cell_count = settings_.grid.cell_count();
+    std::uint32_t kept = 0;
+    std::uint32_t* order = nullptr;
+    if (count_ > 0) {
+      cuda::cell_keys_kernel<<<cuda::block_count(count_), cuda::kBlockSize>>>(
+          settings_.grid, position_.data(), flags_.data(), count_, scratch_[0].data(),
+          scratch_[2].data());
+      SCREE_CUDA_CHECK_LAUNCH("cell_keys_kernel");
+      cub::DoubleBuffer<std::uint32_t> keys(scratch_[0].data(), scratch_[1].data());
+      cub::DoubleBuffer<std::uint32_t> values(scratch_[2].data(), scratch_[3].data());
+      std::size_t scratch_bytes = sort_scratch_.size();
+      SCREE_CUDA_CHECK(cub::DeviceRadixSort::SortPairs(sort_scratch_.data(), scratch_bytes, keys,
+                                                       values, static_cast<int>(count_), 0,
+                                                       key_bits(cell_count)));
+      cuda::cell_ranges_kernel<<<cuda::block_count(count_), cuda::kBlockSize>>>(
+          keys.Current(), count_, cell_count, cell_begin_.data());
+      SCREE_CUDA_CHECK_LAUNCH("cell_ranges_kernel");
+      download(&kept, cell_begin_.data() + cell_count, 1);
+      order = values.Current();
+    } else {
+      SCREE_CUDA_CHECK(cudaMemset(cell_begin_.data(), 0, cell_begin_.bytes()));
+      return;
+    }
+    timer_.mark("sort");
+    // Both key arrays are free now: they receive kind and id in cell order.
+    const int order_index = order == scratch_[2].data() ? 2 : 3;
+    if (kept > 0) {
+      cuda::reorder_kernel<<<cuda::block_count(kept), cuda::kBlockSize>>>(
+          order, kept, position_.data(), velocity_density_.data(), kind_.data(), id_.data(),
+          other_position_.data(), other_velocity_density_.data(), scratch_[0].data(),
+          scratch_[1].data());
+      SCREE_CUDA_CHECK_LAUNCH("reorder_kernel");
+    }
+    position_.swap(other_position_);
+    velocity_density_.swap(other_velocity_density_);
+    kind_.swap(scratch_[0]);
+    id_.swap(scratch_[1]);
+    if (verlet() && kept > 0) {
+      cuda::reorder_float4_kernel<<<cuda::block_count(kept), cuda::kBlockSize>>>(
+          scratch_[order_index].data(), kept, previous_.data(), other_velocity_density_.data());
+      SCREE_CUDA_CHECK_LAUNCH("reorder_float4_kernel");
+      previous_.swap(other_velocity_density_);
+    }
+    count_ = kept;
+    if (kept > 0) SCREE_CUDA_CHECK(cudaMemsetAsync(flags_.data(), 0, kept));
+    timer_.mark("reorder");
+  }
+
+  cuda::DeviceParticleView view(const DeviceBuffer<Vector3d>& positions,
+                                const DeviceBuffer<float4>& velocity_density) const {
+    return {positions.data(), velocity_density.data(), kind_.data(),
+            settings_.model.equation_of_state};
+  }
+
+  template <class Kernel>
+  void advance(const FluidModel& model, const Kernel& kernel, double time, std::uint64_t step_index,
+               StepReport& report) {
+    cuda::StepCounters initial{0.0f, 0.0f, 0u, count_};
+    SCREE_CUDA_CHECK(
+        cudaMemcpyAsync(counters_.data(), &initial, sizeof(initial), cudaMemcpyHostToDevice));
+    if (count_ == 0) {
+      choose_time_step({}, time, report);
+      return;
+    }
+    const CellNeighbourWalker walker{settings_.grid, cell_begin_.data()};
+    const unsigned int blocks = cuda::block_count(count_);
+    // Rates of the start state into the second state buffer (free until the predictor).
+    cuda::rates_kernel<<<blocks, cuda::kBlockSize>>>(
+        view(position_, velocity_density_), walker, model, kernel, count_,
+        other_velocity_density_.data(), counters_.data());
+    SCREE_CUDA_CHECK_LAUNCH("rates_kernel");
+    cuda::StepCounters maxima{};
+    download(&maxima, counters_.data(), 1);
+    timer_.mark("rates");
+    const double dt =
+        choose_time_step({maxima.maximum_force, maxima.maximum_viscous_rate}, time, report);
+    const float rho0 = model.equation_of_state.reference_density;
+    if (!verlet()) {
+      cuda::symplectic_predictor_kernel<<<blocks, cuda::kBlockSize>>>(
+          position_.data(), velocity_density_.data(), kind_.data(), count_, dt, rho0,
+          other_position_.data(), other_velocity_density_.data());
+      SCREE_CUDA_CHECK_LAUNCH("symplectic_predictor_kernel");
+      timer_.mark("predictor");
+      cuda::corrector_kernel<<<blocks, cuda::kBlockSize>>>(
+          view(other_position_, other_velocity_density_), walker, model, kernel, count_, dt,
+          limits_, position_.data(), velocity_density_.data(), flags_.data(), counters_.data());
+      SCREE_CUDA_CHECK_LAUNCH("corrector_kernel");
+      timer_.mark("rates+corrector");
+    } else {
+      const bool decoupling =
+          (step_index + 1) % static_cast<std::uint64_t>(settings_.verlet_steps) == 0;
+      cuda::verlet_kernel<<<blocks, cuda::kBlockSize>>>(
+          other_velocity_density_.data(), kind_.data(), count_, dt, decoupling, rho0, limits_,
+          position_.data(), velocity_density_.data(), previous_.data(), flags_.data(),
+          counters_.data());
+      SCREE_CUDA_CHECK_LAUNCH("verlet_kernel");
+      timer_.mark("verlet");
+    }
+  }
+
+  double choose_time_step(const TimeStepInputs& inputs, double time, StepReport& report) {
+    const double stable = stable_time_step(inputs, settings_.smoothing_length,
+                                           settings_.sound_speed, settings_.cfl_number);
+    report.time_step = bounded_time_step(stable, time, settings_.dt_initial, settings_.dt_min,
+                                         report.time_step_clamped);
+    return report.time_step;
+  }
+
+  // Reads the step's counters; reports the first non-finite particle, else the flagged ones in
+  // index order (as OpenmpBackend::check_particles).
+  void report_checks(double time, StepReport& report) {
+    if (count_ == 0) return;
+    cuda::StepCounters counters{};
+    download(&counters, counters_.data(), 1);
+    if (counters.first_non_finite < count_) {
+      const std::uint32_t i = counters.first_non_finite;
+      Vector3d position;
+      float4 packed;
+      download(&position, position_.data() + i, 1);
+      download(&packed, velocity_density_.data() + i, 1);
+      download(&report.non_finite_id, id_.data() + i, 1);
+      const Vector3f velocity{packed.x, packed.y, packed.z};
+      report.non_finite = true;
+      report.non_finite_position = position;
+      report.non_finite_what = describe_non_finite(position, velocity, packed.w);
+      return;
+    }
+    if (counters.flagged == 0) return;
+    // The sort arrays are free between steps: the list and the packed records go there and
+    // into the second state buffer.
+    SCREE_CUDA_CHECK(cudaMemsetAsync(listed_count_.data(), 0, sizeof(std::uint32_t)));
+    cuda::list_flagged_kernel<<<cuda::block_count(count_), cuda::kBlockSize>>>(
+        flags_.data(), count_, scratch_[0].data(), listed_count_.data());
+    SCREE_CUDA_CHECK_LAUNCH("list_flagged_kernel");
+    std::uint32_t listed = 0;
+    download(&listed, listed_count_.data(), 1);
+    std::vector<std::uint32_t> list(listed);
+    download(list.data(), scratch_[0].data(), listed);
+    std::sort(list.begin(), list.end());
+    upload(scratch_[0].data(), list.data(), listed);
+    cuda::gather_listed_kernel<<<cuda::block_count(listed), cuda::kBlockSize>>>(
+        scratch_[0].data(), listed, position_.data(), velocity_density_.data(), id_.data(),
+        flags_.data(), other_position_.data(), other_velocity_density_.data(), scratch_[1].data(),
+        scratch_[2].data());
+    SCREE_CUDA_CHECK_LAUNCH("gather_listed_kernel");
+    std::vector<Vector3d> positions(listed);
+    std::vector<float4> packed(listed);
+    std::vector<std::uint32_t> ids(listed), flags(listed);
+    download(positions.data(), other_position_.data(), listed);
+    download(packed.data(), other_velocity_density_.data(), listed);
+    download(ids.data(), scratch_[1].data(), listed);
+    download(flags.data(), scratch_[2].data(), listed);
+    for (std::uint32_t k = 0; k < listed; ++k) {
+      LostParticle lost;
+      lost.id = ids[k];
+      lost.position = positions[k];
+      lost.velocity = {packed[k].x, packed[k].y, packed[k].z};
+      lost.density = packed[k].w;
+      lost.time = time;
+      lost.reason = flags[k] == static_cast<std::uint32_t>(ParticleStatus::left_domain)
+                        ? LostParticle::Reason::left_domain
+                        : LostParticle::Reason::density_out_of_range;
+      report.lost.push_back(lost);
+    }
+  }
+
+  SolverSettings settings_;
+  ParticleLimits limits_;
+  std::uint32_t count_ = 0;
+  std::size_t capacity_ = 0;
+  std::size_t allocated_bytes_ = 0;
+  DeviceBuffer<Vector3d> position_, other_position_;
+  DeviceBuffer<float4> velocity_density_, other_velocity_density_, previous_;
+  DeviceBuffer<std::uint32_t> kind_, id_;
+  DeviceBuffer<std::uint32_t> scratch_[4];  // sort keys (0, 1) and values (2, 3)
+  DeviceBuffer<std::uint8_t> flags_;
+  DeviceBuffer<std::uint32_t> cell_begin_;
+  DeviceBuffer<std::uint8_t> sort_scratch_;
+  DeviceBuffer<cuda::StepCounters> counters_;
+  DeviceBuffer<std::uint32_t> listed_count_;
+  cuda::PhaseTimer timer_;
+};
+
+}  // namespace
+
+int cuda_device_count() {
+  int count = 0;
+  if (cudaGetDeviceCount(&count) != cudaSuccess) {
+    cudaGetLastError();  // clear the sticky "no driver / no device" error
+    return 0;
+  }
+  return count;
+}
+
+CudaMemoryPlan plan_cuda_memory(std::size_t particle_count, const SolverSettings& settings) {
+  CudaMemoryPlan plan;
+  plan.particle_count = particle_count;
+  plan.per_particle_bytes = per_particle_bytes(settings);
+  const std::uint32_t cell_count = settings.grid.cell_count();
+  plan.fixed_bytes = (static_cast<std::size_t>(cell_count) + 1) * sizeof(std::uint32_t) +
+                     sort_scratch_bytes(particle_count, cell_count) + sizeof(cuda::StepCounters) +
+                     sizeof(std::uint32_t) + 4096;
+  const double total = static_cast<double>(particle_count) * plan.per_particle_bytes +
+                       static_cast<double>(plan.fixed_bytes);
+  plan.total_bytes =
+      total < 1e19 ? static_cast<std::size_t>(total) : std::numeric_limits<std::size_t>::max();
+  std::size_t free_bytes = 0;
+  std::size_t total_device_bytes = 0;
+  SCREE_CUDA_CHECK(cudaMemGetInfo(&free_bytes, &total_device_bytes));
+  plan.free_bytes = free_bytes;
+  // Keep 2 % of the card (at least 256 MiB) for the driver, CUB's launches and fragmentation.
+  const std::size_t reserve =
+      std::max<std::size_t>(total_device_bytes / 50, std::size_t{256} << 20);
+  const std::size_t usable = free_bytes > reserve ? free_bytes - reserve : 0;
+  if (total > static_cast<double>(usable)) {
+    const std::size_t fit =
+        usable > plan.fixed_bytes ? (usable - plan.fixed_bytes) / plan.per_particle_bytes : 0;
+    throw CudaOutOfMemoryError(
+        "GPU out of memory: " + std::to_string(particle_count) + " particles need " +
+            gibibytes(plan.total_bytes) + " (" + std::to_string(plan.per_particle_bytes) +
+            " bytes per particle + " + gibibytes(plan.fixed_bytes) +
+            " for cells and sorting) but " + device_name() + " has " + gibibytes(free_bytes) +
+            " free of " + gibibytes(total_device_bytes) + "; at most " + std::to_string(fit) +
+            " particles fit: coarsen dp or run on the CPU backend",
+        fit);
+  }
+  return plan;
+}
+
+std::unique_ptr<Backend> make_cuda_backend(const SolverSettings& settings) {
+  return std::make_unique<CudaBackend>(settings);
+}
+
+}  // namespace scree

@@ -1,0 +1,60 @@
+// The particle view and small device-side helpers of the CUDA backend.
+//
+// DeviceParticleView is the `View` of compute_fluid_rates (solver/physics/sph/fluid_rates.hpp):
+// positions in double (as on the CPU, so both backends test the same distances), velocity and
+// density packed in one float4 (one 16-byte load per neighbour), and the pressure computed from
+// the density with the very equation of state the CPU backend evaluates into its pressure array
+// (TaitEquationOfState::pressure), which saves 4 bytes per particle and one load per neighbour.
+#pragma once
+
+#include <cuda_runtime.h>
+
+#include <cstdint>
+
+#include "solver/integrators/symplectic.hpp"
+#include "solver/physics/eos/tait.hpp"
+#include "solver/physics/vector3.hpp"
+
+namespace scree::cuda {
+
+struct DeviceParticleView {
+  const Vector3d* __restrict__ positions;
+  const float4* __restrict__ velocity_density;
+  const std::uint32_t* __restrict__ kinds;
+  TaitEquationOfState equation_of_state;
+
+  __device__ __forceinline__ Vector3d position(std::uint32_t i) const { return positions[i]; }
+  __device__ __forceinline__ Vector3f velocity(std::uint32_t i) const {
+    const float4 packed = velocity_density[i];
+    return {packed.x, packed.y, packed.z};
+  }
+  __device__ __forceinline__ float density(std::uint32_t i) const { return velocity_density[i].w; }
+  __device__ __forceinline__ float pressure(std::uint32_t i) const {
+    return equation_of_state.pressure(velocity_density[i].w);
+  }
+  __device__ __forceinline__ std::uint32_t kind(std::uint32_t i) const { return kinds[i]; }
+};
+
+__device__ __forceinline__ ParticleSnapshot load_snapshot(const Vector3d* positions,
+                                                          const float4* velocity_density,
+                                                          std::uint32_t i) {
+  const float4 packed = velocity_density[i];
+  return {positions[i], {packed.x, packed.y, packed.z}, packed.w};
+}
+
+__device__ __forceinline__ void store_snapshot(Vector3d* positions, float4* velocity_density,
+                                               std::uint32_t i, const ParticleSnapshot& state) {
+  positions[i] = state.position;
+  velocity_density[i] =
+      make_float4(state.velocity.x, state.velocity.y, state.velocity.z, state.density);
+}
+
+// Per-step results gathered on the device and read back once per step.
+struct StepCounters {
+  float maximum_force;             // max_a |dv_a/dt| (non-negative: compared as int bits)
+  float maximum_viscous_rate;      // max_a max_b |h v_ab.r_ab/(r^2+eta^2)|
+  std::uint32_t flagged;           // particles that left the domain or the density range
+  std::uint32_t first_non_finite;  // lowest index with a NaN/Inf state (n when none)
+};
+
+}  // namespace scree::cuda

@@ -1,0 +1,226 @@
+// The kernels of one CUDA time step. Each is a thin loop body (one thread per particle) around the
+// shared HOSTDEVICE functions: CellGrid::cell_of, compute_fluid_rates, symplectic_predictor /
+// symplectic_corrector, verlet_update and check_particle. No physics formula lives here.
+#pragma once
+
+#include <cstdint>
+#include <cub/block/block_reduce.cuh>
+
+#include "solver/backend/cuda/device_particle_view.cuh"
+#include "solver/backend/particle_checks.hpp"
+#include "solver/integrators/symplectic.hpp"
+#include "solver/integrators/verlet.hpp"
+#include "solver/neighbors/cell_grid.hpp"
+#include "solver/physics/particle_kind.hpp"
+#include "solver/physics/sph/fluid_rates.hpp"
+
+namespace scree::cuda {
+
+constexpr int kBlockSize = 128;
+
+inline unsigned int block_count(std::uint32_t count) {
+  return (count + kBlockSize - 1) / kBlockSize;
+}
+
+// Sort keys: the cell of each particle; particles flagged for removal get cell_count, so the sort
+// moves them behind all cells and the cell table leaves them out (as the CPU backend does).
+__global__ void cell_keys_kernel(CellGrid grid, const Vector3d* __restrict__ positions,
+                                 const std::uint8_t* __restrict__ status, std::uint32_t count,
+                                 std::uint32_t* __restrict__ keys,
+                                 std::uint32_t* __restrict__ order) {
+  const std::uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i >= count) return;
+  keys[i] = status[i] ? grid.cell_count() : grid.linear_index(grid.cell_of(positions[i]));
+  order[i] = i;
+}
+
+// cell_begin[c] = first sorted index with key >= c, for c in [0, cell_count]; keys are sorted
+// and at most cell_count, so each thread fills the cells between its key and its predecessor's.
+__global__ void cell_ranges_kernel(const std::uint32_t* __restrict__ sorted_keys,
+                                   std::uint32_t count, std::uint32_t cell_count,
+                                   std::uint32_t* __restrict__ cell_begin) {
+  const std::uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i >= count) return;
+  const std::uint32_t key = sorted_keys[i];
+  const std::uint32_t first = i == 0 ? 0 : sorted_keys[i - 1] + 1;
+  for (std::uint32_t cell = first; cell <= key; ++cell) cell_begin[cell] = i;
+  if (i == count - 1) {
+    for (std::uint32_t cell = key + 1; cell <= cell_count; ++cell) cell_begin[cell] = count;
+  }
+}
+
+// Gathers the particles into cell order: target[j] = source[order[j]].
+__global__ void reorder_kernel(
+    const std::uint32_t* __restrict__ order, std::uint32_t kept,
+    const Vector3d* __restrict__ positions, const float4* __restrict__ velocity_density,
+    const std::uint32_t* __restrict__ kinds, const std::uint32_t* __restrict__ ids,
+    Vector3d* __restrict__ sorted_positions, float4* __restrict__ sorted_velocity_density,
+    std::uint32_t* __restrict__ sorted_kinds, std::uint32_t* __restrict__ sorted_ids) {
+  const std::uint32_t j = blockIdx.x * blockDim.x + threadIdx.x;
+  if (j >= kept) return;
+  const std::uint32_t source = order[j];
+  sorted_positions[j] = positions[source];
+  sorted_velocity_density[j] = velocity_density[source];
+  sorted_kinds[j] = kinds[source];
+  sorted_ids[j] = ids[source];
+}
+
+__global__ void reorder_float4_kernel(const std::uint32_t* __restrict__ order, std::uint32_t kept,
+                                      const float4* __restrict__ values,
+                                      float4* __restrict__ sorted_values) {
+  const std::uint32_t j = blockIdx.x * blockDim.x + threadIdx.x;
+  if (j >= kept) return;
+  sorted_values[j] = values[order[j]];
+}
+
+// Non-negative floats order as their int bit patterns, so atomicMax on the bits is a float max.
+__device__ __forceinline__ void atomic_max_non_negative(float* address, float value) {
+  atomicMax(reinterpret_cast<int*>(address), __float_as_int(value));
+}
+
+struct MaximumOperation {
+  __device__ __forceinline__ float operator()(float a, float b) const { return a > b ? a : b; }
+};
+
+// The time-step inputs of the pass: block maxima (CUB), one atomic per block. Values that are
+// NaN are skipped, as the CPU's `if (force > maximum_force)` skips them.
+__device__ __forceinline__ void reduce_time_step_inputs(float force, float viscous_rate,
+                                                        StepCounters* counters) {
+  using BlockReduce = cub::BlockReduce<float, kBlockSize>;
+  __shared__ typename BlockReduce::TempStorage force_storage;
+  __shared__ typename BlockReduce::TempStorage viscous_storage;
+  const float block_force =
+      BlockReduce(force_storage).Reduce(force > 0.0f ? force : 0.0f, MaximumOperation());
+  const float block_viscous =
+      BlockReduce(viscous_storage)
+          .Reduce(viscous_rate > 0.0f ? viscous_rate : 0.0f, MaximumOperation());
+  if (threadIdx.x == 0) {
+    atomic_max_non_negative(&counters->maximum_force, block_force);
+    atomic_max_non_negative(&counters->maximum_viscous_rate, block_viscous);
+  }
+}
+
+// Interaction pass at the start of a step: rates[a] = (dv_a/dt, drho_a/dt), plus the maxima that
+// set dt (CPU: OpenmpBackend::compute_rates).
+template <class Kernel>
+__global__ void __launch_bounds__(kBlockSize)
+    rates_kernel(DeviceParticleView particles, CellNeighbourWalker walker, FluidModel model,
+                 Kernel kernel, std::uint32_t count, float4* __restrict__ rates,
+                 StepCounters* counters) {
+  const std::uint32_t a = blockIdx.x * blockDim.x + threadIdx.x;
+  float force = 0.0f;
+  float viscous_rate = 0.0f;
+  if (a < count) {
+    const ParticleRates result = compute_fluid_rates(a, particles, walker, model, kernel);
+    rates[a] = make_float4(result.acceleration.x, result.acceleration.y, result.acceleration.z,
+                           result.density_rate);
+    force = norm(result.acceleration);
+    viscous_rate = result.maximum_viscous_rate;
+  }
+  reduce_time_step_inputs(force, viscous_rate, counters);
+}
+
+// Symplectic predictor: half[i] from start[i] and the rates, which `half_velocity_density` holds
+// on entry (the half-step buffer doubles as the rates buffer: 16 bytes per particle saved).
+__global__ void symplectic_predictor_kernel(const Vector3d* __restrict__ positions,
+                                            const float4* __restrict__ velocity_density,
+                                            const std::uint32_t* __restrict__ kinds,
+                                            std::uint32_t count, double dt, float reference_density,
+                                            Vector3d* __restrict__ half_positions,
+                                            float4* __restrict__ half_velocity_density) {
+  const std::uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i >= count) return;
+  const float4 rate = half_velocity_density[i];
+  const ParticleSnapshot half =
+      symplectic_predictor(load_snapshot(positions, velocity_density, i), {rate.x, rate.y, rate.z},
+                           rate.w, dt, is_fluid(kinds[i]), reference_density);
+  store_snapshot(half_positions, half_velocity_density, i, half);
+}
+
+// Records the outcome of check_particle: a flag for removal at the next sort, or the lowest index
+// with a non-finite state (the run stops; the CPU reports the first such index too).
+__device__ __forceinline__ void record_status(ParticleStatus status, std::uint32_t i,
+                                              std::uint8_t* __restrict__ flags,
+                                              StepCounters* counters) {
+  if (status == ParticleStatus::non_finite) {
+    atomicMin(&counters->first_non_finite, i);
+  } else if (status != ParticleStatus::ok) {
+    flags[i] = static_cast<std::uint8_t>(status);
+    atomicAdd(&counters->flagged, 1u);
+  }
+}
+
+// Interaction pass at the half step fused with the corrector and the particle checks: thread a
+// reads the half-step state of its neighbours and writes only its own end state into the start
+// buffer, which no other thread reads in this pass.
+template <class Kernel>
+__global__ void __launch_bounds__(kBlockSize)
+    corrector_kernel(DeviceParticleView half_particles, CellNeighbourWalker walker,
+                     FluidModel model, Kernel kernel, std::uint32_t count, double dt,
+                     ParticleLimits limits, Vector3d* __restrict__ positions,
+                     float4* __restrict__ velocity_density, std::uint8_t* __restrict__ flags,
+                     StepCounters* counters) {
+  const std::uint32_t a = blockIdx.x * blockDim.x + threadIdx.x;
+  if (a >= count) return;
+  const ParticleRates rates = compute_fluid_rates(a, half_particles, walker, model, kernel);
+  const std::uint32_t kind = half_particles.kind(a);
+  ParticleSnapshot end = symplectic_corrector(
+      load_snapshot(positions, velocity_density, a), half_particles.density(a), rates.acceleration,
+      rates.density_rate, dt, is_fluid(kind), model.equation_of_state.reference_density);
+  const ParticleStatus status =
+      check_particle(limits, kind, end.position, end.velocity, end.density);
+  store_snapshot(positions, velocity_density, a, end);
+  record_status(status, a, flags, counters);
+}
+
+// Verlet update and particle checks; `rates` from rates_kernel, `previous` holds (v, rho)^{n-1}
+// and receives (v, rho)^n.
+__global__ void verlet_kernel(const float4* __restrict__ rates, const std::uint32_t* kinds,
+                              std::uint32_t count, double dt, bool decoupling,
+                              float reference_density, ParticleLimits limits,
+                              Vector3d* __restrict__ positions,
+                              float4* __restrict__ velocity_density, float4* __restrict__ previous,
+                              std::uint8_t* __restrict__ flags, StepCounters* counters) {
+  const std::uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i >= count) return;
+  const ParticleSnapshot current = load_snapshot(positions, velocity_density, i);
+  const float4 before = previous[i];
+  const float4 rate = rates[i];
+  const std::uint32_t kind = kinds[i];
+  ParticleSnapshot next =
+      verlet_update(current, {before.x, before.y, before.z}, before.w, {rate.x, rate.y, rate.z},
+                    rate.w, dt, decoupling, is_fluid(kind), reference_density);
+  previous[i] =
+      make_float4(current.velocity.x, current.velocity.y, current.velocity.z, current.density);
+  const ParticleStatus status =
+      check_particle(limits, kind, next.position, next.velocity, next.density);
+  store_snapshot(positions, velocity_density, i, next);
+  record_status(status, i, flags, counters);
+}
+
+// Lists the flagged particles (any order; the host sorts the short list into index order).
+__global__ void list_flagged_kernel(const std::uint8_t* __restrict__ flags, std::uint32_t count,
+                                    std::uint32_t* __restrict__ list,
+                                    std::uint32_t* __restrict__ listed) {
+  const std::uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i >= count || flags[i] == 0) return;
+  list[atomicAdd(listed, 1u)] = i;
+}
+
+// Packs the state of the listed particles (for the lost-particle report).
+__global__ void gather_listed_kernel(
+    const std::uint32_t* __restrict__ list, std::uint32_t listed,
+    const Vector3d* __restrict__ positions, const float4* __restrict__ velocity_density,
+    const std::uint32_t* __restrict__ ids, const std::uint8_t* __restrict__ flags,
+    Vector3d* __restrict__ listed_positions, float4* __restrict__ listed_velocity_density,
+    std::uint32_t* __restrict__ listed_ids, std::uint32_t* __restrict__ listed_flags) {
+  const std::uint32_t k = blockIdx.x * blockDim.x + threadIdx.x;
+  if (k >= listed) return;
+  const std::uint32_t i = list[k];
+  listed_positions[k] = positions[i];
+  listed_velocity_density[k] = velocity_density[i];
+  listed_ids[k] = ids[i];
+  listed_flags[k] = flags[i];
+}
+
+}  // namespace scree::cuda

@@ -1,0 +1,135 @@
+// Backend parity: the CUDA backend runs the same physics as the OpenMP backend, so after 50 steps
+// of the shipped cases both agree to float round-off (issue 3's tolerance: positions within
+// 1e-3 dp, densities within 1e-4 relative, matched by particle id), and both apply the same
+// lost-particle and NaN rules. Without a GPU every test prints "skipped: no GPU" and passes.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <iostream>
+#include <limits>
+
+#include "../solver/test_particles.hpp"
+#include "gpu_test_support.hpp"
+#include "solver/app/state_frames.hpp"
+#include "solver/backend/cuda/cuda_backend.hpp"
+
+using namespace scree;
+using namespace scree::gpu_testing;
+
+namespace {
+
+constexpr int kParitySteps = 50;
+
+void check_parity(const std::string& label, const io::CaseData& data, int steps) {
+  const SolverSettings settings = make_solver_settings(data.parameters);
+  const ParticleState initial = state_from_frame(data.particles);
+  auto cpu = make_openmp_backend(settings);
+  auto gpu = make_cuda_backend(settings);
+  const RunRecord cpu_run = run_steps(*cpu, initial, steps);
+  const RunRecord gpu_run = run_steps(*gpu, initial, steps);
+  const StateDifference difference = compare_states(cpu_run.final_state, gpu_run.final_state);
+  const double dp = data.parameters.dp;
+  double time_step_difference = 0.0;
+  for (std::size_t k = 0; k < std::min(cpu_run.time_steps.size(), gpu_run.time_steps.size()); ++k)
+    time_step_difference =
+        std::max(time_step_difference,
+                 std::abs(cpu_run.time_steps[k] - gpu_run.time_steps[k]) / cpu_run.time_steps[k]);
+  std::cout << label << ": " << initial.size() << " particles, " << steps
+            << " steps: max |dx| = " << difference.maximum_position / dp
+            << " dp, max |drho|/rho = " << difference.maximum_density
+            << ", max |dv| = " << difference.maximum_velocity
+            << " m/s, max relative dt difference = " << time_step_difference << " (" << gpu->name()
+            << ", " << gpu->bytes_per_particle() << " B/particle)" << std::endl;
+  INFO(label);
+  REQUIRE_FALSE(cpu_run.non_finite);
+  REQUIRE_FALSE(gpu_run.non_finite);
+  REQUIRE(gpu_run.time_steps.size() == cpu_run.time_steps.size());
+  CHECK(gpu_run.final_state.size() == cpu_run.final_state.size());
+  CHECK(difference.missing == 0);
+  CHECK(difference.compared == cpu_run.final_state.size());
+  CHECK(gpu_run.lost_ids == cpu_run.lost_ids);
+  CHECK(time_step_difference < 1e-4);
+  CHECK(difference.maximum_position < 1e-3 * dp);
+  CHECK(difference.maximum_density < 1e-4);
+  // The run must have moved the fluid, or agreement proves nothing.
+  const StateDifference moved = compare_states(initial, cpu_run.final_state);
+  CHECK(moved.maximum_velocity > 1e-3);
+}
+
+// A small closed box of fluid (8000 particles) for the lost-particle and NaN rules.
+struct SmallCase {
+  io::CaseParameters parameters = testing::box_parameters(3, 0.1, 0.005, false);
+  ParticleState state = testing::lattice_fluid(parameters, 0.05, 11);
+};
+
+}  // namespace
+
+TEST_CASE("GPU parity: 3D dam break (SPHERIC test 2), 50 steps", "[gpu][parity]") {
+  if (skip_without_gpu("GPU parity: 3D dam break")) return;
+  const io::CaseData data = load_shipped_case("dambreak3d", 0.02);
+  REQUIRE(data.particles.particle_count > 100000);
+  check_parity("dambreak3d dp=0.02", data, kParitySteps);
+}
+
+TEST_CASE("GPU parity: 2D hydrostatic tank, 50 steps (symplectic and Verlet)", "[gpu][parity]") {
+  if (skip_without_gpu("GPU parity: 2D hydrostatic tank")) return;
+  io::CaseData data = load_shipped_case("hydrostatic2d", 0.0);
+  check_parity("hydrostatic2d symplectic", data, kParitySteps);
+  // 50 Verlet steps include the decoupling step (VerletSteps = 40).
+  data.parameters.step_algorithm = "verlet";
+  data.parameters.verlet_steps = 40;
+  check_parity("hydrostatic2d verlet", data, kParitySteps);
+}
+
+TEST_CASE("GPU parity: the same particles are lost, for the same reasons", "[gpu][parity]") {
+  if (skip_without_gpu("GPU parity: lost particles")) return;
+  SmallCase small;
+  const float escape_speed = static_cast<float>(3.0 * small.parameters.speed_of_sound);
+  std::size_t fast = 0, dense = 0;
+  for (std::size_t i = 0; i < small.state.size(); ++i) {
+    if (small.state.position[i].x > 0.1 - 0.005 && i % 7 == 0) {  // outermost layer in x
+      small.state.velocity[i].x = escape_speed;
+      ++fast;
+    } else if (i % 997 == 5) {
+      small.state.density[i] = 1400.0f;  // above RhopOutMax = 1300
+      ++dense;
+    }
+  }
+  REQUIRE(fast > 0);
+  REQUIRE(dense > 0);
+  const SolverSettings settings = make_solver_settings(small.parameters);
+  auto cpu = make_openmp_backend(settings);
+  auto gpu = make_cuda_backend(settings);
+  const RunRecord cpu_run = run_steps(*cpu, small.state, 5);
+  const RunRecord gpu_run = run_steps(*gpu, small.state, 5);
+  std::cout << "lost particles: CPU " << cpu_run.lost_ids.size() << ", GPU "
+            << gpu_run.lost_ids.size() << " (" << fast << " launched out, " << dense
+            << " too dense)" << std::endl;
+  CHECK(cpu_run.lost_ids.size() >= fast + dense);
+  CHECK(gpu_run.lost_ids == cpu_run.lost_ids);
+  CHECK(gpu_run.lost_steps == cpu_run.lost_steps);
+  CHECK(gpu_run.final_state.size() == cpu_run.final_state.size());
+  CHECK(gpu->particle_count() == cpu->particle_count());
+  const StateDifference difference = compare_states(cpu_run.final_state, gpu_run.final_state);
+  CHECK(difference.missing == 0);
+  CHECK(difference.maximum_position < 1e-3 * small.parameters.dp);
+}
+
+TEST_CASE("GPU parity: a NaN is reported for the same particle", "[gpu][parity]") {
+  if (skip_without_gpu("GPU parity: NaN report")) return;
+  SmallCase small;
+  const std::size_t poisoned = small.state.size() / 2 + 17;
+  small.state.velocity[poisoned].z = std::numeric_limits<float>::quiet_NaN();
+  const SolverSettings settings = make_solver_settings(small.parameters);
+  auto cpu = make_openmp_backend(settings);
+  auto gpu = make_cuda_backend(settings);
+  const RunRecord cpu_run = run_steps(*cpu, small.state, 3);
+  const RunRecord gpu_run = run_steps(*gpu, small.state, 3);
+  std::cout << "NaN report: CPU id " << cpu_run.non_finite_id << " (" << cpu_run.non_finite_what
+            << "), GPU id " << gpu_run.non_finite_id << " (" << gpu_run.non_finite_what << ")"
+            << std::endl;
+  REQUIRE(cpu_run.non_finite);
+  REQUIRE(gpu_run.non_finite);
+  CHECK(gpu_run.non_finite_step == cpu_run.non_finite_step);
+  CHECK(gpu_run.non_finite_id == cpu_run.non_finite_id);
+  CHECK(gpu_run.non_finite_what == cpu_run.non_finite_what);
+}
