@@ -50,7 +50,8 @@ struct CaseParameters {
   double gravity_ramp_time = 0.0;  // GravityRampTime: gravity ramped over this time (Adami 2012)
   double max_lost_fraction = 0.05;  // MaxLostFraction: stop when more particles are lost
   int dt_min_max_steps = 100;       // DtMinMaxSteps: stop after this many steps at DtMin in a row
-  int cell_divisions = 1;           // CellDivisions: cell size = kernel support / this (1 or 2)
+  int cell_divisions = 2;           // CellDivisions: cell size = kernel support / this (1 or 2;
+                                    // 2, cells of h, tests fewer candidates per particle)
 
   std::uint64_t fluid_count = 0;
   std::uint64_t boundary_count = 0;

@@ -52,7 +52,7 @@ TEST_CASE("resolved parameters follow h = hdp dp, c0 = coefsound sqrt(g H), B = 
         R"(<execution StepAlgorithm="Verlet" Kernel="cubic" ViscoTreatment="laminar" Visco="1e-6"
                    ViscoBoundFactor="2" DensityDT="molteni" DensityDTvalue="0.2" TimeMax="3"
                    TimeOut="0.05" DtIni="1e-5" DtMin="1e-8" RhopOutMin="600" RhopOutMax="1400"
-                   GravityRampTime="0.25" MaxLostFraction="0.1" VerletSteps="50" CellDivisions="2"
+                   GravityRampTime="0.25" MaxLostFraction="0.1" VerletSteps="50" CellDivisions="1"
                    DtMinMaxSteps="7"/>)";
     const auto p = generate(parts).data.parameters;
     CHECK(p.step_algorithm == "verlet");
@@ -71,7 +71,7 @@ TEST_CASE("resolved parameters follow h = hdp dp, c0 = coefsound sqrt(g H), B = 
     CHECK(p.gravity_ramp_time == Approx(0.25));
     CHECK(p.max_lost_fraction == Approx(0.1));
     CHECK(p.verlet_steps == 50);
-    CHECK(p.cell_divisions == 2);
+    CHECK(p.cell_divisions == 1);
     CHECK(p.dt_min_max_steps == 7);
   }
   SECTION("periodic axes and case-insensitive attribute names") {

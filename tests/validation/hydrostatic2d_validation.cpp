@@ -30,17 +30,30 @@ TEST_CASE("hydrostatic 2D tank settles to rho g (H - z)", "[validation][hydrosta
   const auto density = last.get_field<float>("density", 1);
   const auto pressure = last.get_field<float>("pressure", 1);
 
-  // Free-surface height from the fluid volume: H = sum(m / rho) / width.
+  // Free-surface height H: the top fluid particle of each interior column (away from the side
+  // walls' meniscus) plus dp/2, averaged over the columns.
   std::size_t fluid_count = 0;
-  double volume = 0.0, fastest = 0.0;
+  double fastest = 0.0;
+  std::vector<double> column_top(static_cast<std::size_t>(tank_width / dp) + 2, -1.0);
   for (std::size_t i = 0; i < kind.size(); ++i) {
     if (!scree::is_fluid(kind[i])) continue;
     ++fluid_count;
-    volume += parameters.fluid_particle_mass / density[i];
     fastest = std::max(fastest, std::sqrt(double(velocity[3 * i]) * velocity[3 * i] +
                                           double(velocity[3 * i + 2]) * velocity[3 * i + 2]));
+    const double x = position[3 * i];
+    if (x < 0.1 || x > tank_width - 0.1) continue;
+    auto& top = column_top[static_cast<std::size_t>(std::max(0.0, x / dp))];
+    top = std::max(top, position[3 * i + 2]);
   }
-  const double depth = volume / tank_width;
+  double top_sum = 0.0;
+  int columns = 0;
+  for (const double top : column_top) {
+    if (top < 0) continue;
+    top_sum += top;
+    ++columns;
+  }
+  REQUIRE(columns > 10);
+  const double depth = top_sum / columns + 0.5 * dp;
   REQUIRE(fluid_count == parameters.fluid_count);  // no particle lost
 
   // Shepard-normalised kernel interpolation of the fluid pressure at interior probes.
@@ -73,5 +86,4 @@ TEST_CASE("hydrostatic 2D tank settles to rho g (H - z)", "[validation][hydrosta
               "(tolerance %.2e)\n", 100 * worst, fastest, velocity_limit);
   REQUIRE(worst <= 0.02);
   REQUIRE(fastest < velocity_limit);
-  (void)dp;
 }

@@ -47,6 +47,16 @@ struct TaitEquationOfState {
     return reference_sound_speed * powf(ratio, 0.5f * (gamma - 1.0f));
   }
 
+  // c(rho)^2 = c0^2 (rho/rho0)^(gamma-1) = dP/drho.
+  SCREE_HOSTDEVICE SCREE_FORCEINLINE float sound_speed_squared(float density) const {
+    const float ratio = density * inverse_reference_density;
+    if (gamma_is_seven) {
+      const float ratio2 = ratio * ratio;
+      return reference_sound_speed * reference_sound_speed * ratio2 * ratio2 * ratio2;
+    }
+    return reference_sound_speed * reference_sound_speed * powf(ratio, gamma - 1.0f);
+  }
+
   // Inverse: the density that gives `pressure_value` (for hydrostatic initial states).
   SCREE_HOSTDEVICE float density_from_pressure(float pressure_value) const {
     return reference_density * powf(1.0f + pressure_value / b_coefficient, 1.0f / gamma);

@@ -8,14 +8,14 @@
 
 namespace scree {
 
+// `inverse_softened_distance` is 1 / (r_ab^2 + eta^2).
 SCREE_HOSTDEVICE SCREE_FORCEINLINE float artificial_viscosity_pi(float alpha, float h,
                                                                  float velocity_dot_position,
-                                                                 float distance_squared,
-                                                                 float eta_squared,
+                                                                 float inverse_softened_distance,
                                                                  float mean_sound_speed,
                                                                  float mean_density) {
   if (velocity_dot_position >= 0.0f) return 0.0f;
-  const float mu = h * velocity_dot_position / (distance_squared + eta_squared);
+  const float mu = h * velocity_dot_position * inverse_softened_distance;
   return -alpha * mean_sound_speed * mu / mean_density;
 }
 

@@ -11,6 +11,7 @@
 // the exact Tait hydrostatic gradient d rho/dz = -rho g_z / c^2 at the pair's density.
 #pragma once
 
+#include "solver/physics/eos/tait.hpp"
 #include "solver/physics/host_device.hpp"
 #include "solver/physics/vector3.hpp"
 
@@ -31,18 +32,20 @@ struct DensityDiffusionModel {
     return -mean_density * dot(gravity, r_ab) / sound_speed_squared;
   }
 
-  // The pair's contribution to D_a; `position_dot_gradient` is r_ab . grad_a W_ab.
+  // The pair's contribution to D_a; `position_dot_gradient` is r_ab . grad_a W_ab and
+  // `inverse_softened_distance` is 1 / (r_ab^2 + eta^2).
   SCREE_HOSTDEVICE SCREE_FORCEINLINE float rate(const Vector3f& r_ab, float density_a,
-                                                float density_b, float mean_sound_speed,
-                                                float neighbour_mass,
-                                                float position_dot_gradient,
-                                                float distance_squared, float eta_squared) const {
+                                                float density_b,
+                                                const TaitEquationOfState& equation_of_state,
+                                                float neighbour_mass, float position_dot_gradient,
+                                                float inverse_softened_distance) const {
     float difference = density_b - density_a;
     if (type == DensityDiffusion::fourtakas) {
-      difference -= hydrostatic_difference(r_ab, 0.5f * (density_a + density_b),
-                                           mean_sound_speed * mean_sound_speed);
+      const float mean_density = 0.5f * (density_a + density_b);
+      difference -= hydrostatic_difference(r_ab, mean_density,
+                                           equation_of_state.sound_speed_squared(mean_density));
     }
-    return -coefficient * difference * position_dot_gradient / (distance_squared + eta_squared) *
+    return -coefficient * difference * position_dot_gradient * inverse_softened_distance *
            neighbour_mass / density_b;
   }
 };

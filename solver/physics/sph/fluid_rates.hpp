@@ -68,10 +68,10 @@ SCREE_HOSTDEVICE ParticleRates compute_fluid_rates(std::uint32_t a, const View& 
       const Vector3f v_ab = velocity_a - velocity_b;
       const float velocity_dot_position = dot(v_ab, r_ab);
       const float position_dot_gradient = distance_squared * gradient_factor;
+      const float inverse_softened_distance = 1.0f / (distance_squared + model.eta_squared);
 
       density_rate += mass_b * velocity_dot_position * gradient_factor;
-      const float viscous_rate =
-          fabsf(h * velocity_dot_position / (distance_squared + model.eta_squared));
+      const float viscous_rate = fabsf(h * velocity_dot_position * inverse_softened_distance);
       maximum_viscous_rate = viscous_rate > maximum_viscous_rate ? viscous_rate
                                                                  : maximum_viscous_rate;
       if (!fluid_a) continue;
@@ -80,19 +80,20 @@ SCREE_HOSTDEVICE ParticleRates compute_fluid_rates(std::uint32_t a, const View& 
       const float pressure_b = particles.pressure(b);
       float pair_factor = pressure_term_a + pressure_b / (density_b * density_b);
       const float viscosity_scale = fluid_b ? 1.0f : model.viscosity_boundary_factor;
-      const float mean_sound_speed =
-          0.5f * (sound_speed_a + model.equation_of_state.sound_speed(density_b));
       if (model.viscosity_treatment == ViscosityTreatment::artificial) {
-        pair_factor += artificial_viscosity_pi(model.viscosity * viscosity_scale, h,
-                                               velocity_dot_position, distance_squared,
-                                               model.eta_squared, mean_sound_speed,
-                                               0.5f * (density_a + density_b));
+        if (velocity_dot_position < 0.0f) {  // Monaghan's Pi_ab acts on approaching pairs only
+          const float mean_sound_speed =
+              0.5f * (sound_speed_a + model.equation_of_state.sound_speed(density_b));
+          pair_factor += artificial_viscosity_pi(model.viscosity * viscosity_scale, h,
+                                                 velocity_dot_position, inverse_softened_distance,
+                                                 mean_sound_speed, 0.5f * (density_a + density_b));
+        }
         acceleration -= (mass_b * pair_factor * gradient_factor) * r_ab;
       } else {
         acceleration -= (mass_b * pair_factor * gradient_factor) * r_ab;
         acceleration += laminar_viscosity_factor(model.viscosity * viscosity_scale, mass_b,
                                                  position_dot_gradient, density_a, density_b,
-                                                 distance_squared, model.eta_squared) *
+                                                 inverse_softened_distance) *
                         v_ab;
       }
 
@@ -101,9 +102,8 @@ SCREE_HOSTDEVICE ParticleRates compute_fluid_rates(std::uint32_t a, const View& 
       // pull the fluid next to it off equilibrium (DualSPHysics's DDT2 variant).
       const DensityDiffusionModel& diffusion = model.density_diffusion;
       if (diffusion.type != DensityDiffusion::none && fluid_b) {
-        diffusion_rate += diffusion.rate(r_ab, density_a, density_b, mean_sound_speed, mass_b,
-                                         position_dot_gradient, distance_squared,
-                                         model.eta_squared);
+        diffusion_rate += diffusion.rate(r_ab, density_a, density_b, model.equation_of_state,
+                                         mass_b, position_dot_gradient, inverse_softened_distance);
       }
     }
   });

@@ -11,10 +11,10 @@ SCREE_HOSTDEVICE SCREE_FORCEINLINE float laminar_viscosity_factor(float kinemati
                                                                   float neighbour_mass,
                                                                   float position_dot_gradient,
                                                                   float density_a, float density_b,
-                                                                  float distance_squared,
-                                                                  float eta_squared) {
-  return neighbour_mass * 4.0f * kinematic_viscosity * position_dot_gradient /
-         ((density_a + density_b) * (distance_squared + eta_squared));
+                                                                  float inverse_softened_distance) {
+  // inverse_softened_distance = 1 / (r_ab^2 + eta^2)
+  return neighbour_mass * 4.0f * kinematic_viscosity * position_dot_gradient *
+         inverse_softened_distance / (density_a + density_b);
 }
 
 }  // namespace scree
