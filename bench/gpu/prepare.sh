@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Builds, on this (CPU-only) machine, everything bench/gpu/run.sh needs on the GPU machine, into
+# one folder to carry (default build-gpu, < 64 MiB):
+#   build-gpu/               solver + GPU tests for sm_90 (-DSCREE_SOLVER_ONLY=ON; the CUDA
+#                            runtime is static, ldd lists only libc/libstdc++/libgomp/libz)
+#   build-gpu/tools/         scree-gencase (no geometry, no CUDA) and the shared libraries the
+#                            GPU machine lacks (libtinyxml2; libgomp and libz as a precaution)
+# Usage: bench/gpu/prepare.sh [build folder]
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+build=${1:-build-gpu}
+cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSCREE_SOLVER_ONLY=ON \
+  "-DSCREE_TEST_DIRECTORIES=solver;gpu" > "$build.configure.log"
+cmake --build "$build" --target scree-solver gpu_parity_tests gpu_memory_tests -j2
+cmake -S . -B "$build-gencase" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSCREE_WITH_CUDA=OFF \
+  -DSCREE_WITH_GEOMETRY=OFF -DSCREE_WITH_POSTPROC=OFF -DSCREE_TEST_DIRECTORIES=solver \
+  > "$build-gencase.configure.log"
+cmake --build "$build-gencase" --target scree-gencase -j2
+mkdir -p "$build/tools/lib"
+cp "$build-gencase/gencase/scree-gencase" "$build/tools/"
+for library in libtinyxml2.so.9 libgomp.so.1 libz.so.1; do
+  cp -L "$(ldd "$build/tools/scree-gencase" "$build/solver/scree-solver" |
+    awk -v name="$library" '$1 == name { print $3; exit }')" "$build/tools/lib/"
+done
+du -sh "$build"
+echo "carry '$build' and run: bench/gpu/run.sh $build"

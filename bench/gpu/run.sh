@@ -1,0 +1,81 @@
+#!/usr/bin/env bash
+# One device call: GPU tests (parity, out of memory), then the SPHERIC 3D dam break benchmark at
+# the given resolutions, then a table. Needs the folder made by bench/gpu/prepare.sh.
+# Usage (on the GPU machine, from the repository root):
+#   bench/gpu/run.sh [build folder]
+# Environment:
+#   OUT                 where logs, run.json files and phase timings go (default out/gpu-bench)
+#   SCREE_BENCH_DPS     resolutions in m (default "0.01 0.006 0.004": ~1.1 M, 4.4 M, 13 M)
+#   SCREE_BENCH_STEPS   steps per resolution, in the same order (default "200 150 100": no output
+#                       frame falls inside the timed loop)
+#   SCREE_BENCH_TESTS   0 skips the tests
+#   SCREE_BENCH_SANITIZE  1 also runs a small parity test under compute-sanitizer memcheck
+set -uo pipefail
+cd "$(dirname "$0")/../.."
+build=${1:-build-gpu}
+out=${OUT:-$PWD/out/gpu-bench}
+mkdir -p "$out"
+tools="$build/tools"
+export LD_LIBRARY_PATH="$PWD/$tools/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
+work=${SCREE_BENCH_WORK:-/tmp/scree-gpu-bench}
+rm -rf "$work"
+mkdir -p "$work/cases"
+read -r -a dps <<< "${SCREE_BENCH_DPS:-0.01 0.006 0.004}"
+read -r -a steps <<< "${SCREE_BENCH_STEPS:-200 150 100}"
+status=0
+
+nvidia-smi --query-gpu=name,memory.total,driver_version,clocks.max.sm --format=csv,noheader |
+  tee "$out/gpu.txt"
+git log -1 --format='commit %H %cd' 2>/dev/null | tee -a "$out/gpu.txt"
+
+missing=$(ldd "$build/solver/scree-solver" "$tools/scree-gencase" | grep "not found")
+[ -n "$missing" ] && echo "missing shared libraries: $missing"
+
+if [ "${SCREE_BENCH_TESTS:-1}" != 0 ]; then
+  "$tools/scree-gencase" cases/dambreak3d/case.xml "$work/cases/dambreak3d" --dp 0.02 --quiet &&
+    "$tools/scree-gencase" cases/hydrostatic2d/case.xml "$work/cases/hydrostatic2d" --quiet ||
+    status=1
+  for test in gpu_memory_tests gpu_parity_tests; do
+    echo "== $test"
+    SCREE_GPU_CASES="$work/cases" "$build/tests/gpu/$test" --durations yes 2>&1 |
+      tee "$out/$test.log" || status=1
+  done
+  if [ "${SCREE_BENCH_SANITIZE:-0}" != 0 ]; then  # small cases under compute-sanitizer memcheck
+    compute-sanitizer --tool memcheck --error-exitcode 9 "$build/tests/gpu/gpu_parity_tests" \
+      "GPU parity: the same particles are lost, for the same reasons" 2>&1 |
+      tail -5 | tee "$out/memcheck.log" || status=1
+  fi
+fi
+
+: > "$out/table.txt"
+for k in "${!dps[@]}"; do
+  dp=${dps[$k]}
+  count=${steps[$k]:-100}
+  case_dir="$work/dambreak3d_$dp"
+  echo "== dam break dp = $dp: $count steps"
+  "$tools/scree-gencase" cases/dambreak3d/case.xml "$case_dir" --dp "$dp" --quiet || { status=1; continue; }
+  SCREE_CUDA_PHASE_TIMES="$out/phases_$dp.txt" "$build/solver/scree-solver" "$case_dir" \
+    "$work/run_$dp" --backend gpu --max-steps "$count" --quiet 2>&1 | tail -3 || status=1
+  cp "$work/run_$dp/run.json" "$out/run_$dp.json" 2>/dev/null || { status=1; continue; }
+  python3 - "$dp" "$out/run_$dp.json" "$out/phases_$dp.txt" >> "$out/table.txt" <<'PY'
+import json, sys
+dp, run_file, phase_file = sys.argv[1:4]
+run = json.load(open(run_file))
+phases = []
+for line in open(phase_file):
+    if line.startswith("#"): continue
+    name, seconds, share = line.split()
+    phases.append((float(share), name))
+phases.sort(reverse=True)
+shares = " ".join(f"{name} {100 * share:.1f}%" for share, name in phases)
+print(f"{dp:>6} {run['particles_initial']:>10} {run['steps_this_run']:>5} {run['loop_seconds']:>8.3f} "
+      f"{run['particle_steps_per_second']:>10.4g} {run['bytes_per_particle']:>6.1f}  {shares}")
+PY
+  rm -rf "$case_dir" "$work/run_$dp"
+done
+
+echo
+echo "GPU: $(head -1 "$out/gpu.txt")"
+printf "%6s %10s %5s %8s %10s %6s  %s\n" dp particles steps loop_s p-steps/s B/part "share of step time (CUDA events)"
+cat "$out/table.txt"
+exit $status
