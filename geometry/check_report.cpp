@@ -67,8 +67,7 @@ int run_mesh_check(const std::string& path, const std::string& unit, std::ostrea
     return 2;
   }
   out << "file:                 " << path << " (units: " << unit << ", " << imported.source_meshes
-      << " mesh(es) merged" << (imported.line_endings_normalised ? ", line endings normalised" : "")
-      << ")\n";
+      << " mesh(es) merged)\n";
   if (imported.skipped_primitives > 0) {
     out << "skipped:              " << imported.skipped_primitives << " points/lines (not faces)\n";
   }

@@ -1,6 +1,8 @@
 // Mesh import with assimp: STL (ASCII and binary), OBJ, PLY (ASCII and binary) and whatever
 // else assimp reads. All meshes of a file are merged into one, coincident vertices are joined,
 // coordinates are converted to metres and the placement (scale, rotation, translation) applied.
+// Line endings: assimp 5.2 reads CR-only (old Mac) and CRLF files itself, which the tests check
+// for every text format, so files are not rewritten.
 #pragma once
 
 #include <cstddef>

@@ -7,6 +7,7 @@
 #include "geometry/mesh_import.hpp"
 #include "geometry/mesh_mass_properties.hpp"
 #include "geometry/primitive_meshes.hpp"
+#include "geometry/size_plausibility.hpp"
 #include "temporary_directory.hpp"
 
 using namespace scree::geometry;
@@ -61,9 +62,7 @@ TEST_CASE("CR-only and CRLF line endings are read", "[geometry][import]") {
   const Mesh& sphere = reference_sphere();
   SECTION("PLY ASCII with CR only") {
     write_ply_ascii(directory.file("cr.ply"), sphere, "\r");
-    const ImportedMesh imported = import_mesh(directory.file("cr.ply"));
-    CHECK(imported.line_endings_normalised);
-    check_same_solid(imported, sphere);
+    check_same_solid(import_mesh(directory.file("cr.ply")), sphere);
   }
   SECTION("PLY ASCII with CRLF") {
     write_ply_ascii(directory.file("crlf.ply"), sphere, "\r\n");
@@ -158,4 +157,22 @@ TEST_CASE("point clouds, empty and missing files are refused with the file's nam
     std::ofstream(directory.file("garbage.ply")) << "this is not a mesh\n";
     CHECK_THROWS_WITH(import_mesh(directory.file("garbage.ply")), Catch::Contains("garbage.ply"));
   }
+}
+
+TEST_CASE("implausible sizes for dp are warned about", "[geometry][import]") {
+  BoundingBox stone;
+  stone.include(Eigen::Vector3d(0, 0, 0));
+  stone.include(Eigen::Vector3d(0.3, 0.2, 0.1));  // a 30 cm stone
+  CHECK(size_warning(stone, 0.01, "stone.ply", "m").empty());
+  // The same numbers read as millimetres: 0.1 mm thin at dp = 1 cm.
+  BoundingBox tiny;
+  tiny.include(Eigen::Vector3d(0, 0, 0));
+  tiny.include(Eigen::Vector3d(0.0003, 0.0002, 0.0001));
+  CHECK_THAT(size_warning(tiny, 0.01, "stone.ply", "mm"),
+             Catch::Contains("stone.ply") && Catch::Contains("too small"));
+  BoundingBox huge;
+  huge.include(Eigen::Vector3d(0, 0, 0));
+  huge.include(Eigen::Vector3d(300, 200, 100));  // millimetres read as metres
+  CHECK_THAT(size_warning(huge, 0.01, "stone.ply", "m"),
+             Catch::Contains("stone.ply") && Catch::Contains("too large"));
 }

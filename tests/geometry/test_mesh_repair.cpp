@@ -171,3 +171,30 @@ TEST_CASE("self-intersections are refused", "[geometry][repair]") {
   CHECK_THROWS_WITH(repair_mesh(mesh, "overlapping cubes"),
                     Catch::Contains("overlapping cubes") && Catch::Contains("intersect"));
 }
+
+TEST_CASE("a local fold of a few triangles is remeshed away", "[geometry][repair]") {
+  // Drag one vertex of a sphere past its neighbour: its fan folds over the neighbour's
+  // triangles, the kind of local self-intersection scans have.
+  const Mesh sphere = make_icosphere(1.0, 3);
+  Mesh folded = sphere;
+  int neighbour = -1;
+  for (const Triangle& t : sphere.triangles) {
+    if (t[0] == 20) neighbour = t[1];
+  }
+  REQUIRE(neighbour >= 0);
+  const Eigen::Vector3d moved =
+      sphere.vertices[20] + 1.6 * (sphere.vertices[neighbour] - sphere.vertices[20]);
+  folded.vertices[20] = moved.normalized();
+  const RepairResult result = check_and_repair_mesh(folded, "folded sphere");
+  INFO(result.report.lines.back());
+  CHECK(result.report.self_intersections_removed > 0);
+  CHECK_FALSE(result.report.self_intersecting);
+  CHECK(result.report.usable);
+  CHECK(result.report.volume == Approx(mesh_volume(sphere)).epsilon(0.01));
+  SECTION("refused when repair is switched off") {
+    RepairOptions options;
+    options.repair_self_intersections = false;
+    CHECK_THROWS_WITH(repair_mesh(folded, "folded sphere", options),
+                      Catch::Contains("folded sphere") && Catch::Contains("intersect"));
+  }
+}
