@@ -9,7 +9,17 @@ add_library(scree_postproc_core STATIC
   pvd_collection.cpp
   vtk_particles.cpp
   vtk_conversion.cpp
-  vtk_command.cpp)
+  vtk_command.cpp
+  particle_grid.cpp
+  kernel_sampler.cpp
+  probe_definitions.cpp
+  reference_record.cpp
+  probe_sampling.cpp
+  probe_series.cpp
+  probe_comparison.cpp
+  gnuplot_plot.cpp
+  probe_plot.cpp
+  probe_command.cpp)
 target_include_directories(scree_postproc_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(scree_postproc_core PUBLIC scree_io scree_physics ${VTK_LIBRARIES})
 target_compile_options(scree_postproc_core PRIVATE -Wall -Wextra)

@@ -14,6 +14,8 @@ void print_usage(std::ostream& out) {
          "  vtk OUTPUT_DIR [--out DIR] [--types fluid,boundary,body]\n"
          "      [--region xmin ymin zmin xmax ymax zmax] [--every N]\n"
          "      [--compression none|zlib|lz4] [--force]\n"
+         "  probe OUTPUT_DIR PROBEFILE --out CSV [--case DIR] [--plot PNG]\n"
+         "      [--reference FILE]... [--errors FILE] [--every N]\n"
          "Run a command with --help for details.\n";
 }
 
@@ -30,6 +32,7 @@ int main(int argc, char** argv) {
   arguments.erase(arguments.begin());
   try {
     if (command == "vtk") return scree::postproc::run_vtk_command(arguments);
+    if (command == "probe") return scree::postproc::run_probe_command(arguments);
     std::cerr << "scree-postproc: unknown command '" << command << "'\n";
     print_usage(std::cerr);
     return 2;

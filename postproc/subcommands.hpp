@@ -9,5 +9,6 @@
 namespace scree::postproc {
 
 int run_vtk_command(const std::vector<std::string>& arguments);
+int run_probe_command(const std::vector<std::string>& arguments);
 
 }  // namespace scree::postproc

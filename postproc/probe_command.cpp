@@ -1,0 +1,84 @@
+// `scree-postproc probe`: probe time series of a run, compared with measured records.
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <stdexcept>
+
+#include "postproc/command_line.hpp"
+#include "postproc/frame_series.hpp"
+#include "postproc/probe_comparison.hpp"
+#include "postproc/probe_plot.hpp"
+#include "postproc/probe_series.hpp"
+#include "postproc/subcommands.hpp"
+#include "solver/io/atomic_file.hpp"
+#include "solver/io/case_directory.hpp"
+
+namespace scree::postproc {
+
+int run_probe_command(const std::vector<std::string>& arguments) {
+  const CommandLine line(arguments, {{"--out", 1},
+                                     {"--case", 1},
+                                     {"--plot", 1},
+                                     {"--reference", 1},
+                                     {"--errors", 1},
+                                     {"--impact-threshold", 1},
+                                     {"--every", 1},
+                                     {"--help", 0}});
+  if (line.has("--help")) {
+    std::cout
+        << "scree-postproc probe OUTPUT_DIR PROBEFILE --out CSV [--case DIR] [--plot PNG]\n"
+           "    [--reference FILE]... [--errors FILE] [--impact-threshold PA] [--every N]\n"
+           "Pressure (Pa, Shepard-normalised Wendland interpolation of the fluid, h of the case)\n"
+           "at the probe file's points and water level (m) on its gauge lines, one CSV row per\n"
+           "frame. The case is --case, else OUTPUT_DIR/case, else OUTPUT_DIR/../case.\n"
+           "Records (the probe file's 'reference' lines and --reference) that exist are\n"
+           "compared: error table to --errors (default CSV with .errors.txt) and stdout.\n";
+    return 0;
+  }
+  if (line.positional().size() != 2) throw std::invalid_argument("give OUTPUT_DIR and PROBEFILE");
+  const std::string output_directory = line.positional()[0];
+  const std::string csv_path = line.values("--out").front();
+  const ProbeDefinitions definitions = read_probe_definitions(line.positional()[1]);
+  const std::string case_directory = find_case_directory(output_directory, line.text("--case", ""));
+  const io::CaseParameters parameters =
+      io::read_case_parameters(io::case_parameters_path(case_directory));
+  const double every = line.number("--every", 1.0);
+  if (every < 1.0 || every != std::floor(every))
+    throw std::invalid_argument("--every: give a whole number >= 1");
+
+  const ProbeSeries series = compute_probe_series(output_directory, parameters, definitions,
+                                                  static_cast<std::uint64_t>(every));
+  for (const std::string& skipped : series.skipped)
+    std::cerr << "scree-postproc probe: skipped " << skipped << "\n";
+  write_probe_csv(csv_path, series);
+  std::cout << "probe: " << series.time.size() << " frames x " << series.names.size()
+            << " probes -> " << csv_path << "\n";
+
+  std::vector<std::string> reference_paths = definitions.references;
+  for (const std::string& path : line.all_values("--reference")) reference_paths.push_back(path);
+  std::vector<ReferenceRecord> records;
+  for (const std::string& path : reference_paths) {
+    if (!std::filesystem::exists(path)) {
+      std::cerr << "scree-postproc probe: reference record '" << path
+                << "' not found, not compared\n";
+      continue;
+    }
+    records.push_back(read_reference_record(path));
+  }
+  const double threshold = line.number("--impact-threshold", 1000.0);
+  const std::vector<ProbeComparison> comparisons =
+      compare_probes(series, definitions, records, threshold);
+  if (!comparisons.empty()) {
+    const std::string table = format_comparison_table(comparisons, threshold);
+    const std::string errors_path = line.text("--errors", csv_path + ".errors.txt");
+    io::write_file_atomically(errors_path, table);
+    std::cout << table << "probe: error table -> " << errors_path << "\n";
+  }
+  if (line.has("--plot")) {
+    plot_probe_series(line.text("--plot", ""), series, comparisons);
+    std::cout << "probe: plot -> " << line.text("--plot", "") << "\n";
+  }
+  return series.skipped.empty() ? 0 : 1;
+}
+
+}  // namespace scree::postproc
