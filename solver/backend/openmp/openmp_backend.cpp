@@ -149,17 +149,12 @@ class OpenmpBackend final : public Backend {
     return {maximum_force, maximum_viscous_rate};
   }
 
-  // DtIni caps the very first step of a run (t = 0), so a restart takes the same steps.
   double choose_time_step(const TimeStepInputs& inputs, double time, StepReport& report) {
-    double dt = stable_time_step(inputs, settings_.smoothing_length, settings_.sound_speed,
-                                 settings_.cfl_number);
-    if (time == 0.0 && settings_.dt_initial > 0) dt = std::min(dt, settings_.dt_initial);
-    if (!(dt >= settings_.dt_min)) {  // also catches NaN
-      dt = settings_.dt_min;
-      report.time_step_clamped = true;
-    }
-    report.time_step = dt;
-    return dt;
+    const double stable = stable_time_step(inputs, settings_.smoothing_length,
+                                           settings_.sound_speed, settings_.cfl_number);
+    report.time_step = bounded_time_step(stable, time, settings_.dt_initial, settings_.dt_min,
+                                         report.time_step_clamped);
+    return report.time_step;
   }
 
   void step_symplectic(const FluidModel& model, double time, StepReport& report) {
