@@ -16,6 +16,7 @@ void print_usage(std::ostream& out) {
          "      [--compression none|zlib|lz4] [--force]\n"
          "  probe OUTPUT_DIR PROBEFILE --out CSV [--case DIR] [--plot PNG]\n"
          "      [--reference FILE]... [--errors FILE] [--every N]\n"
+         "  probe-compare CSV PROBEFILE [--plot PNG] [--reference FILE]... [--errors FILE]\n"
          "  piv OUTPUT_DIR --origin x y z --axis1 x y z --axis2 x y z --window W --spacing S\n"
          "      --thickness T [--out DIR] [--case DIR] [--min-fill F] [--every N]\n"
          "  piv-compare SIMULATED MEASURED [--plot PNG] [--measured-length-scale K]\n"
@@ -37,6 +38,7 @@ int main(int argc, char** argv) {
   try {
     if (command == "vtk") return scree::postproc::run_vtk_command(arguments);
     if (command == "probe") return scree::postproc::run_probe_command(arguments);
+    if (command == "probe-compare") return scree::postproc::run_probe_compare_command(arguments);
     if (command == "piv") return scree::postproc::run_piv_command(arguments);
     if (command == "piv-compare") return scree::postproc::run_piv_compare_command(arguments);
     std::cerr << "scree-postproc: unknown command '" << command << "'\n";

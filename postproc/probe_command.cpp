@@ -15,6 +15,39 @@
 
 namespace scree::postproc {
 
+namespace {
+
+// The error table (records that exist) and the plot, shared by probe and probe-compare.
+void compare_and_plot(const CommandLine& line, const ProbeSeries& series,
+                      const ProbeDefinitions& definitions, const std::string& csv_path) {
+  std::vector<std::string> reference_paths = definitions.references;
+  for (const std::string& path : line.all_values("--reference")) reference_paths.push_back(path);
+  std::vector<ReferenceRecord> records;
+  for (const std::string& path : reference_paths) {
+    if (!std::filesystem::exists(path)) {
+      std::cerr << "scree-postproc probe: reference record '" << path
+                << "' not found, not compared\n";
+      continue;
+    }
+    records.push_back(read_reference_record(path));
+  }
+  const double threshold = line.number("--impact-threshold", 1000.0);
+  const std::vector<ProbeComparison> comparisons =
+      compare_probes(series, definitions, records, threshold);
+  if (!comparisons.empty()) {
+    const std::string table = format_comparison_table(comparisons, threshold);
+    const std::string errors_path = line.text("--errors", csv_path + ".errors.txt");
+    io::write_file_atomically(errors_path, table);
+    std::cout << table << "probe: error table -> " << errors_path << "\n";
+  }
+  if (line.has("--plot")) {
+    plot_probe_series(line.text("--plot", ""), series, comparisons);
+    std::cout << "probe: plot -> " << line.text("--plot", "") << "\n";
+  }
+}
+
+}  // namespace
+
 int run_probe_command(const std::vector<std::string>& arguments) {
   const CommandLine line(arguments, {{"--out", 1},
                                      {"--case", 1},
@@ -54,31 +87,32 @@ int run_probe_command(const std::vector<std::string>& arguments) {
   std::cout << "probe: " << series.time.size() << " frames x " << series.names.size()
             << " probes -> " << csv_path << "\n";
 
-  std::vector<std::string> reference_paths = definitions.references;
-  for (const std::string& path : line.all_values("--reference")) reference_paths.push_back(path);
-  std::vector<ReferenceRecord> records;
-  for (const std::string& path : reference_paths) {
-    if (!std::filesystem::exists(path)) {
-      std::cerr << "scree-postproc probe: reference record '" << path
-                << "' not found, not compared\n";
-      continue;
-    }
-    records.push_back(read_reference_record(path));
-  }
-  const double threshold = line.number("--impact-threshold", 1000.0);
-  const std::vector<ProbeComparison> comparisons =
-      compare_probes(series, definitions, records, threshold);
-  if (!comparisons.empty()) {
-    const std::string table = format_comparison_table(comparisons, threshold);
-    const std::string errors_path = line.text("--errors", csv_path + ".errors.txt");
-    io::write_file_atomically(errors_path, table);
-    std::cout << table << "probe: error table -> " << errors_path << "\n";
-  }
-  if (line.has("--plot")) {
-    plot_probe_series(line.text("--plot", ""), series, comparisons);
-    std::cout << "probe: plot -> " << line.text("--plot", "") << "\n";
-  }
+  compare_and_plot(line, series, definitions, csv_path);
   return series.skipped.empty() ? 0 : 1;
+}
+
+}  // namespace scree::postproc
+
+namespace scree::postproc {
+
+int run_probe_compare_command(const std::vector<std::string>& arguments) {
+  const CommandLine line(arguments, {{"--plot", 1},
+                                     {"--reference", 1},
+                                     {"--errors", 1},
+                                     {"--impact-threshold", 1},
+                                     {"--help", 0}});
+  if (line.has("--help") || line.positional().size() != 2) {
+    std::cout << "scree-postproc probe-compare CSV PROBEFILE [--plot PNG] [--reference FILE]...\n"
+                 "    [--errors FILE] [--impact-threshold PA]\n"
+                 "The error table and plot of `probe` from a probe CSV already computed (e.g. on\n"
+                 "the GPU machine, which has no gnuplot).\n";
+    if (!line.has("--help")) throw std::invalid_argument("give CSV and PROBEFILE");
+    return 0;
+  }
+  const std::string csv_path = line.positional()[0];
+  const ProbeSeries series = read_probe_csv(csv_path);
+  compare_and_plot(line, series, read_probe_definitions(line.positional()[1]), csv_path);
+  return 0;
 }
 
 }  // namespace scree::postproc

@@ -10,6 +10,7 @@ namespace scree::postproc {
 
 int run_vtk_command(const std::vector<std::string>& arguments);
 int run_probe_command(const std::vector<std::string>& arguments);
+int run_probe_compare_command(const std::vector<std::string>& arguments);
 int run_piv_command(const std::vector<std::string>& arguments);
 int run_piv_compare_command(const std::vector<std::string>& arguments);
 

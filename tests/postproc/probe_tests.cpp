@@ -110,6 +110,20 @@ TEST_CASE("probe: gauges find the free surface, a dry floor and an overtopped li
   CHECK(gauge_level(sampler, dry, kDp / 4) == 0.0);
   GaugeLine overtopped{"top", 0.15, 0.15, 0.0, 0.1, 0.0};
   CHECK(gauge_level(sampler, overtopped, kDp / 4) == Approx(0.1));
+  // Water lifted 1.5 dp off the floor (the dynamic-boundary gap): the gauge still finds it.
+  auto lifted = hydrostatic_particles();
+  for (TestParticle& particle : lifted)
+    if (particle.kind == 0) particle.position[2] += 1.5 * kDp;
+  const io::Frame lifted_frame = make_frame(lifted, 0.0, 0);
+  const ParticleView lifted_view = make_particle_view(lifted_frame, "memory");
+  const KernelSampler lifted_sampler(lifted_view, hydrostatic_parameters());
+  GaugeLine middle{"H", 0.15, 0.15, 0.0, 0.5, 0.0};
+  double lowest = 1.0;  // the gap: the fraction dips below 0.5 just above the floor
+  for (double z = 0.0; z < 2.0 * kDp; z += 0.1 * kDp)
+    lowest = std::min(lowest, lifted_sampler.filled_fraction({0.15, 0.15, z}));
+  CHECK(lowest < 0.5);
+  CHECK(gauge_level(lifted_sampler, middle, kDp / 4) ==
+        Approx(kDepth + 1.5 * kDp).margin(0.25 * kDp));
   // A gauge starting above the floor reports the height above its bottom.
   GaugeLine raised{"raised", 0.15, 0.15, 0.05, 0.5, kDp / 8};
   CHECK(gauge_level(sampler, raised, kDp / 4) == Approx(kDepth - 0.05).margin(0.25 * kDp));
