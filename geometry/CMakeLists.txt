@@ -19,6 +19,7 @@ add_library(scree_geometry STATIC
   mesh_export.cpp
   mesh_repair.cpp
   mesh_mass_properties.cpp
+  mesh_curvature.cpp
   voxelize.cpp
   lattice_mass_properties.cpp
   check_report.cpp)

@@ -374,7 +374,6 @@ RepairResult check_and_repair_mesh(const Mesh& input, const std::string& name,
     report.degenerate_faces_removed += collapsed;
     say("removed " + std::to_string(collapsed) + " zero-area faces by edge collapse and flip");
   }
-  std::vector<Vertex> split_vertices;
   report.non_manifold_vertices_split += PMP::duplicate_non_manifold_vertices(surface);
   if (report.non_manifold_vertices_split > 0) {
     say("split " + std::to_string(report.non_manifold_vertices_split) +

@@ -13,6 +13,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "geometry/mesh_curvature.hpp"
 #include "geometry/mesh_mass_properties.hpp"
 
 namespace scree::geometry {
@@ -41,6 +42,7 @@ struct LevelSet {
   std::size_t interior_count = 0;
   double mesh_volume = 0.0;
   double level_set_volume = 0.0;
+  double volume_tolerance = 0.0;
 };
 
 LevelSet build_level_set(const Mesh& mesh, const Lattice& lattice, float exterior_band,
@@ -98,7 +100,10 @@ LevelSet build_level_set(const Mesh& mesh, const Lattice& lattice, float exterio
     correction += (smeared - sharp) * double(value.getVoxelCount());
   }
   const double cell_volume = lattice.spacing * lattice.spacing * lattice.spacing;
-  level_set.level_set_volume = (double(level_set.interior_count) + correction) * cell_volume;
+  // Remove the smeared Heaviside's second-order bias M dp²/12 (see voxelize.hpp).
+  level_set.level_set_volume =
+      (double(level_set.interior_count) + correction) * cell_volume -
+      integrated_mean_curvature(mesh) * lattice.spacing * lattice.spacing / 12.0;
   level_set.mesh_volume = mesh_volume(mesh);
   level_set.seconds_interior_mask = seconds_since(start);
 
@@ -109,16 +114,19 @@ LevelSet build_level_set(const Mesh& mesh, const Lattice& lattice, float exterio
   }
   const double error =
       std::abs(level_set.level_set_volume - level_set.mesh_volume) / level_set.mesh_volume;
-  if (!(error <= volume_tolerance)) {
+  const double coarseness = lattice.spacing / std::max(box.extent().minCoeff(), 1e-300);
+  level_set.volume_tolerance = volume_tolerance + coarseness * coarseness;
+  if (!(error <= level_set.volume_tolerance)) {
     throw std::runtime_error(
         "voxelize '" + name + "': the voxelized volume " +
         format_number(level_set.level_set_volume) + " m^3 (level set; " +
         std::to_string(level_set.interior_count) + " particles of dp = " +
         format_number(lattice.spacing) + " m) differs from the mesh volume " +
         format_number(level_set.mesh_volume) + " m^3 by " + format_number(100.0 * error) +
-        " %, more than the " + format_number(100.0 * volume_tolerance) +
-        " % allowed: the surface leaks (it is not closed, or has openings wider than dp). "
-        "Run 'scree-gencase check' on the mesh and repair it");
+        " %, more than the " + format_number(100.0 * level_set.volume_tolerance) +
+        " % allowed: the surface leaks (it is not closed, or has openings wider than dp; run "
+        "'scree-gencase check' on the mesh and repair it), or the body is too coarse for dp (" +
+        format_number(1.0 / coarseness) + " particles across its smallest extent)");
   }
   return level_set;
 }
@@ -146,6 +154,7 @@ VoxelizeResult voxelize_mesh(const Mesh& mesh, const Lattice& lattice,
   const double cell_volume = lattice.spacing * lattice.spacing * lattice.spacing;
   result.count_volume = double(level_set.interior_count) * cell_volume;
   result.level_set_volume = level_set.level_set_volume;
+  result.volume_tolerance = level_set.volume_tolerance;
   result.level_set_relative_error =
       std::abs(result.level_set_volume - result.mesh_volume) / result.mesh_volume;
   result.count_relative_error =

@@ -9,18 +9,24 @@
 //
 // Leak guard. A leak (an opening wider than a voxel, or a sign-propagation failure) flips the
 // sign of a whole connected region, so it shows as a wrong enclosed volume. Comparing the raw
-// point count N dp³ with the mesh volume cannot tell a leak from honest discretization: a face
-// parallel to a lattice plane moves the count by up to (face area) dp / 2 depending on where
-// it cuts the cells, which at 5–20 particles across is several per cent, and a slack of
-// area·dp/2 is as large as the volume of a small body. Instead the guard compares the mesh
-// volume with the level-set volume of the same sign field, the sub-voxel estimate
-//   V_ls = dp³ Σ_points H(−phi/dp),  H(x) = clamp(x + 1/2, 0, 1),
-// (the smeared-Heaviside volume of Osher & Fedkiw, "Level Set Methods and Dynamic Implicit
-// Surfaces", 2003, §1.5, with a one-cell ramp). For a plane at any offset and tilt it is exact
-// up to the curvature of the surface (error O(dp²/R²) relative), so it agrees with the mesh
-// volume to well under 1 % for bodies a few particles across, while any leak changes it by the
-// volume of the region whose sign flipped. Default tolerance: 2 % relative
-// (VoxelizeOptions::volume_tolerance). The raw count volume is reported beside it.
+// point count N dp³ with the mesh volume cannot tell a leak from honest discretization: the
+// count of a round body fluctuates with its offset on the lattice (the Gauss circle/sphere
+// lattice-point problem: measured up to 14 % at 5 particles across, 2–3 % at 10), and a face
+// parallel to a lattice plane moves it by up to (face area) dp / 2; the slack needed,
+// ~area·dp/2, is as large as the volume of a small body and would hide leaks. Instead the guard
+// compares the mesh volume with the level-set volume of the same sign field,
+//   V_ls = dp³ Σ_points H(−phi/dp) − M dp²/12,   H(x) = clamp(x + 1/2, 0, 1),
+// the smeared-Heaviside volume (Osher & Fedkiw, "Level Set Methods and Dynamic Implicit
+// Surfaces", 2003, §1.5) with a one-cell ramp, which is exact for a plane at any offset and
+// tilt, minus its leading bias: integrating the ramp against the offset-surface area
+// A(s) = A + 2 M s + O(s²) (Steiner) gives + M dp²/12, with M the integrated mean curvature
+// (mesh_curvature.hpp). What remains is a higher-order term at sharp edges (inner and outer
+// offsets of an edge differ) and sampling noise, measured at most 0.8 % (spheres) and 2.4 %
+// (cylinders, rotated cubes) at 5 particles across, 0.2–0.8 % at 8. Any leak changes V_ls by
+// the volume of the region whose sign flipped. The tolerance is
+//   VoxelizeOptions::volume_tolerance (default 2 %) + (dp / smallest bounding-box extent)²,
+// the second term covering the edge residual at coarse resolution (4 % at 5 particles across,
+// 0.25 % at 20). The raw count volume is reported beside it.
 #pragma once
 
 #include <Eigen/Core>
@@ -52,6 +58,7 @@ struct VoxelizeResult {
   double mesh_volume = 0.0;                ///< m³, from the mesh (divergence theorem)
   double count_volume = 0.0;               ///< interior_count dp³
   double level_set_volume = 0.0;           ///< V_ls above, m³
+  double volume_tolerance = 0.0;           ///< the tolerance the guard applied
   double level_set_relative_error = 0.0;   ///< |V_ls − V_mesh| / V_mesh (the guard's measure)
   double count_relative_error = 0.0;       ///< |count_volume − V_mesh| / V_mesh (reported)
   // Wall-clock seconds per phase, for benchmarks.

@@ -42,7 +42,7 @@ struct Clock {
 };
 
 void row(const char* phase, double seconds, const std::string& note) {
-  std::printf("| %-34s | %9.2f | %9.0f | %s\n", phase, seconds, peak_resident_mebibytes(),
+  std::printf("| %-40s | %9.2f | %9.0f | %s\n", phase, seconds, peak_resident_mebibytes(),
               note.c_str());
 }
 
@@ -58,8 +58,8 @@ int main(int argc, char** argv) {
   // N = (4/3) pi R^3 / dp^3 particles.
   const double dp = radius * std::cbrt(4.0 / 3.0 * M_PI / (particles_millions * 1e6));
 
-  std::printf("| %-34s | %9s | %9s | %s\n", "phase", "seconds", "peak MiB", "notes");
-  std::printf("|%s|%s|%s|%s\n", std::string(36, '-').c_str(), std::string(11, '-').c_str(),
+  std::printf("| %-40s | %9s | %9s | %s\n", "phase", "seconds", "peak MiB", "notes");
+  std::printf("|%s|%s|%s|%s\n", std::string(42, '-').c_str(), std::string(11, '-').c_str(),
               std::string(11, '-').c_str(), std::string(8, '-').c_str());
   Clock clock, total;
   const Mesh sphere =

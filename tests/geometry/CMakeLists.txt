@@ -4,6 +4,7 @@ if(TARGET scree_geometry)
   scree_add_test(NAME geometry_tests LABELS unit TIMEOUT 300
     SOURCES
       test_mass_properties.cpp
+      test_mesh_curvature.cpp
       test_mesh_import.cpp
       test_mesh_repair.cpp
       test_voxelize.cpp

@@ -267,3 +267,30 @@ TEST_CASE("a body thinner than dp is refused", "[geometry][voxelize]") {
   options.volume_tolerance = 10.0;  // let it through the guard to reach the emptiness check
   CHECK_THROWS_WITH(voxelize_mesh(plate, lattice, options, "plate"), Catch::Contains("plate"));
 }
+
+TEST_CASE("the leak guard accepts coarse but closed bodies", "[geometry][voxelize]") {
+  // The raw count is off by up to 14 % at 5 particles across; the guard's level-set volume
+  // is not, so coarse closed bodies pass and an open one is still refused.
+  std::mt19937 generator(11);
+  std::uniform_real_distribution<double> fraction(0.0, 1.0);
+  Lattice lattice;
+  lattice.spacing = 0.2;  // 5 particles across a unit body
+  double worst_count_error = 0.0;
+  for (int trial = 0; trial < 6; ++trial) {
+    const Eigen::Vector3d offset =
+        lattice.spacing *
+        Eigen::Vector3d(fraction(generator), fraction(generator), fraction(generator));
+    for (const Mesh& body :
+         {make_icosphere(0.5, 4, offset), make_cylinder(0.5, 1.0, 128, offset)}) {
+      VoxelizeResult voxels;
+      REQUIRE_NOTHROW(voxels = voxelize_mesh(body, lattice, {}, "coarse body"));
+      CHECK(voxels.level_set_relative_error < 0.03);
+      worst_count_error = std::max(worst_count_error, voxels.count_relative_error);
+    }
+  }
+  CHECK(worst_count_error > 0.03);  // the count alone could not have guarded this
+  Mesh open = make_icosphere(0.5, 4);
+  open.triangles.resize(open.triangles.size() * 3 / 4);
+  CHECK_THROWS_WITH(voxelize_mesh(open, lattice, {}, "open coarse sphere"),
+                    Catch::Contains("open coarse sphere") && Catch::Contains("leaks"));
+}
