@@ -4,7 +4,8 @@
 # Usage (on the GPU machine, from the repository root):
 #   bench/gpu/run.sh [build folder]
 # Environment:
-#   OUT                 where logs, run.json files and phase timings go (default out/gpu-bench)
+#   OUT                 where the logs, the table and details.txt (every run.json and phase
+#                       timing) go (default out/gpu-bench)
 #   SCREE_BENCH_DPS     resolutions in m (default "0.01 0.006 0.004": ~1.1 M, 4.4 M, 13 M)
 #   SCREE_BENCH_STEPS   steps per resolution, in the same order (default "200 150 100": no output
 #                       frame falls inside the timed loop)
@@ -48,16 +49,19 @@ if [ "${SCREE_BENCH_TESTS:-1}" != 0 ]; then
 fi
 
 : > "$out/table.txt"
+: > "$out/details.txt"
 for k in "${!dps[@]}"; do
   dp=${dps[$k]}
   count=${steps[$k]:-100}
   case_dir="$work/dambreak3d_$dp"
   echo "== dam break dp = $dp: $count steps"
   "$tools/scree-gencase" cases/dambreak3d/case.xml "$case_dir" --dp "$dp" --quiet || { status=1; continue; }
-  SCREE_CUDA_PHASE_TIMES="$out/phases_$dp.txt" "$build/solver/scree-solver" "$case_dir" \
+  SCREE_CUDA_PHASE_TIMES="$work/phases_$dp.txt" "$build/solver/scree-solver" "$case_dir" \
     "$work/run_$dp" --backend gpu --max-steps "$count" --quiet 2>&1 | tail -3 || status=1
-  cp "$work/run_$dp/run.json" "$out/run_$dp.json" 2>/dev/null || { status=1; continue; }
-  python3 - "$dp" "$out/run_$dp.json" "$out/phases_$dp.txt" >> "$out/table.txt" <<'PY'
+  [ -f "$work/run_$dp/run.json" ] || { status=1; continue; }
+  { echo "== dp $dp run.json"; cat "$work/run_$dp/run.json"; echo "== dp $dp phases";
+    cat "$work/phases_$dp.txt"; } >> "$out/details.txt"
+  python3 - "$dp" "$work/run_$dp/run.json" "$work/phases_$dp.txt" >> "$out/table.txt" <<'PY'
 import json, sys
 dp, run_file, phase_file = sys.argv[1:4]
 run = json.load(open(run_file))
