@@ -43,7 +43,7 @@ if [ "${SCREE_BENCH_TESTS:-1}" != 0 ]; then
   done
   if [ "${SCREE_BENCH_SANITIZE:-0}" != 0 ]; then  # small cases under compute-sanitizer memcheck
     compute-sanitizer --tool memcheck --error-exitcode 9 "$build/tests/gpu/gpu_parity_tests" \
-      "GPU parity: the same particles are lost, for the same reasons" 2>&1 |
+      "*the same particles are lost*" 2>&1 |
       tail -5 | tee "$out/memcheck.log" || status=1
   fi
 fi
