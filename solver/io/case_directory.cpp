@@ -2,6 +2,9 @@
 
 #include <filesystem>
 #include <stdexcept>
+#include <vector>
+
+#include "solver/physics/particle_kind.hpp"
 
 namespace scree::io {
 
@@ -22,7 +25,45 @@ void write_case_directory(const std::string& case_directory, const CaseData& dat
   }
   write_frame(case_particles_path(case_directory), data.particles);
   write_case_parameters(case_parameters_path(case_directory), data.parameters);
+  if (data.bodies) {
+    write_body_table(body_table_path(case_directory), *data.bodies);
+  } else {
+    std::filesystem::remove(body_table_path(case_directory), error);  // a stale one would mislead
+  }
 }
+
+namespace {
+
+// Reads bodies.txt when present and checks its particle count per body against the particles of
+// kind body in particles.bin; body particles without a bodies.txt are an error too.
+void check_body_particles(const std::string& case_directory, CaseData& data) {
+  const std::string path = body_table_path(case_directory);
+  if (std::filesystem::exists(path)) data.bodies = read_body_table(path);
+  const std::size_t body_count = data.bodies ? data.bodies->bodies.size() : 0;
+  std::vector<std::uint64_t> counts(body_count, 0);
+  for (const std::uint32_t kind : data.particles.get_field<std::uint32_t>("kind", 1)) {
+    if (particle_type(kind) != ParticleType::body) continue;
+    const std::uint32_t body = particle_body_index(kind);
+    if (body >= body_count) {
+      throw std::runtime_error(case_particles_path(case_directory) + ": a particle of body " +
+                               std::to_string(body) + " but " + path + " lists " +
+                               std::to_string(body_count) +
+                               " bodies; regenerate the case with scree-gencase");
+    }
+    ++counts[body];
+  }
+  for (std::size_t i = 0; i < body_count; ++i) {
+    if (counts[i] != data.bodies->bodies[i].particle_count) {
+      throw std::runtime_error(path + ": body " + std::to_string(i) + " ('" +
+                               data.bodies->bodies[i].name + "') has particle_count " +
+                               std::to_string(data.bodies->bodies[i].particle_count) +
+                               " but particles.bin holds " + std::to_string(counts[i]) +
+                               " of its particles; regenerate the case with scree-gencase");
+    }
+  }
+}
+
+}  // namespace
 
 CaseData read_case_directory(const std::string& case_directory) {
   if (!std::filesystem::is_directory(case_directory)) {
@@ -47,6 +88,7 @@ CaseData read_case_directory(const std::string& case_directory) {
                              std::to_string(data.parameters.boundary_count) +
                              " boundary; regenerate the case with scree-gencase");
   }
+  check_body_particles(case_directory, data);
   return data;
 }
 

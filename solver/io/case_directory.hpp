@@ -2,9 +2,13 @@
 //   <case>/parameters.txt   resolved parameters (CaseParameters)
 //   <case>/particles.bin    the initial particles, a frame file (fields id, kind, position,
 //                           velocity, density)
+//   <case>/bodies.txt       optional: the rigid bodies (solver/io/body_table.hpp)
 #pragma once
 
+#include <optional>
 #include <string>
+
+#include "solver/io/body_table.hpp"
 
 #include "solver/io/case_parameters.hpp"
 #include "solver/io/frame.hpp"
@@ -17,11 +21,14 @@ std::string case_particles_path(const std::string& case_directory);
 struct CaseData {
   CaseParameters parameters;
   Frame particles;
+  std::optional<BodyTable> bodies;  // bodies.txt; absent when the case has no bodies
 };
 
 // Creates the folder if needed and writes both files atomically.
 void write_case_directory(const std::string& case_directory, const CaseData& data);
-// Reads and checks both files (particle count and fields against the parameters).
+// Writes bodies.txt too when `bodies` is set, and removes a stale one when it is not.
+// Reads and checks both files (particle count and fields against the parameters) and bodies.txt
+// when present (its particle count per body against the body particles of particles.bin).
 CaseData read_case_directory(const std::string& case_directory);
 
 }  // namespace scree::io

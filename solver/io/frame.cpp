@@ -2,6 +2,7 @@
 
 #include <zlib.h>
 
+#include <algorithm>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
@@ -12,27 +13,75 @@ namespace scree::io {
 
 namespace {
 
-// Byte writer/reader for the little-endian layout of docs/formats.md. Scree only targets
-// little-endian hosts (x86-64, aarch64); the magic check rejects files from anything else.
-class ByteWriter {
+// Byte sinks for the little-endian layout of docs/formats.md. Scree only targets little-endian
+// hosts (x86-64, aarch64); the magic check rejects files from anything else. Each sink keeps the
+// running CRC-32 of what it received.
+class ByteSink {
  public:
+  virtual ~ByteSink() = default;
   template <class T>
   void put(const T& value) {
-    const auto* raw = reinterpret_cast<const std::uint8_t*>(&value);
-    bytes_.insert(bytes_.end(), raw, raw + sizeof(T));
-  }
-  void put_bytes(const void* data, std::size_t size) {
-    const auto* raw = static_cast<const std::uint8_t*>(data);
-    bytes_.insert(bytes_.end(), raw, raw + size);
+    put_bytes(&value, sizeof(T));
   }
   void put_string(const std::string& text) {
     put<std::uint32_t>(static_cast<std::uint32_t>(text.size()));
     put_bytes(text.data(), text.size());
   }
+  void put_bytes(const void* data, std::size_t size) {
+    const auto* raw = static_cast<const std::uint8_t*>(data);
+    // zlib takes uInt lengths: feed in chunks for fields above 4 GiB.
+    const std::size_t chunk = std::size_t{1} << 30;
+    for (std::size_t offset = 0; offset < size; offset += chunk) {
+      crc_ = crc32(crc_, raw + offset, static_cast<uInt>(std::min(chunk, size - offset)));
+    }
+    consume(raw, size);
+  }
+  std::uint32_t checksum() const { return static_cast<std::uint32_t>(crc_); }
+
+ protected:
+  virtual void consume(const std::uint8_t* data, std::size_t size) = 0;
+
+ private:
+  uLong crc_ = crc32(0L, Z_NULL, 0);
+};
+
+class MemorySink final : public ByteSink {
+ public:
   std::vector<std::uint8_t>& bytes() { return bytes_; }
+
+ protected:
+  void consume(const std::uint8_t* data, std::size_t size) override {
+    bytes_.insert(bytes_.end(), data, data + size);
+  }
 
  private:
   std::vector<std::uint8_t> bytes_;
+};
+
+// Streams to an atomic file; small pieces are gathered, field data goes straight through, so a
+// frame is never copied whole in memory.
+class FileSink final : public ByteSink {
+ public:
+  explicit FileSink(AtomicFileWriter& writer) : writer_(writer) {}
+  void flush() {
+    if (!buffer_.empty()) writer_.write(buffer_.data(), buffer_.size());
+    buffer_.clear();
+  }
+
+ protected:
+  void consume(const std::uint8_t* data, std::size_t size) override {
+    if (size >= 65536) {
+      flush();
+      writer_.write(data, size);
+      return;
+    }
+    buffer_.insert(buffer_.end(), data, data + size);
+    if (buffer_.size() >= 65536) flush();
+  }
+
+ private:
+  AtomicFileWriter& writer_;
+  std::vector<std::uint8_t> buffer_;
 };
 
 class ByteReader {
@@ -76,58 +125,15 @@ class ByteReader {
 
 std::uint32_t crc32_of(const std::uint8_t* data, std::size_t size) {
   uLong crc = crc32(0L, Z_NULL, 0);
-  // zlib takes uInt lengths: feed in chunks for frames above 4 GiB.
-  const std::size_t chunk = 1u << 30;
+  const std::size_t chunk = std::size_t{1} << 30;
   for (std::size_t offset = 0; offset < size; offset += chunk) {
-    const std::size_t length = std::min(chunk, size - offset);
-    crc = crc32(crc, data + offset, static_cast<uInt>(length));
+    crc = crc32(crc, data + offset, static_cast<uInt>(std::min(chunk, size - offset)));
   }
   return static_cast<std::uint32_t>(crc);
 }
 
-constexpr std::size_t kTrailerBytes = sizeof(std::uint32_t) + sizeof(kFrameEndMagic);
-
-}  // namespace
-
-std::size_t field_type_bytes(FieldType type) {
-  switch (type) {
-    case FieldType::float32: return 4;
-    case FieldType::float64: return 8;
-    case FieldType::uint32: return 4;
-    case FieldType::uint8: return 1;
-  }
-  return 0;
-}
-
-const char* field_type_name(FieldType type) {
-  switch (type) {
-    case FieldType::float32: return "float32";
-    case FieldType::float64: return "float64";
-    case FieldType::uint32: return "uint32";
-    case FieldType::uint8: return "uint8";
-  }
-  return "unknown";
-}
-
-bool Frame::has_field(const std::string& name) const {
-  for (const FrameField& candidate : fields)
-    if (candidate.name == name) return true;
-  return false;
-}
-
-const FrameField& Frame::field(const std::string& name) const {
-  for (const FrameField& candidate : fields)
-    if (candidate.name == name) return candidate;
-  throw FrameError("frame has no field '" + name + "'");
-}
-
-std::string Frame::metadata_value(const std::string& key, const std::string& fallback) const {
-  const auto found = metadata.find(key);
-  return found == metadata.end() ? fallback : found->second;
-}
-
-std::vector<std::uint8_t> encode_frame(const Frame& frame) {
-  ByteWriter writer;
+// Header, metadata, fields, then the CRC-32 of all of it and the end marker.
+void encode_frame_into(const Frame& frame, ByteSink& writer) {
   writer.put_bytes(kFrameMagic, sizeof(kFrameMagic));
   writer.put<std::uint32_t>(kFrameVersion);
   writer.put<std::uint32_t>(frame.dimensions);
@@ -156,10 +162,64 @@ std::vector<std::uint8_t> encode_frame(const Frame& frame) {
     writer.put<std::uint64_t>(field.bytes.size());
     writer.put_bytes(field.bytes.data(), field.bytes.size());
   }
-  const std::uint32_t checksum = crc32_of(writer.bytes().data(), writer.bytes().size());
+  const std::uint32_t checksum = writer.checksum();
   writer.put<std::uint32_t>(checksum);
   writer.put_bytes(kFrameEndMagic, sizeof(kFrameEndMagic));
-  return std::move(writer.bytes());
+}
+
+constexpr std::size_t kTrailerBytes = sizeof(std::uint32_t) + sizeof(kFrameEndMagic);
+
+}  // namespace
+
+std::size_t field_type_bytes(FieldType type) {
+  switch (type) {
+    case FieldType::float32:
+      return 4;
+    case FieldType::float64:
+      return 8;
+    case FieldType::uint32:
+      return 4;
+    case FieldType::uint8:
+      return 1;
+  }
+  return 0;
+}
+
+const char* field_type_name(FieldType type) {
+  switch (type) {
+    case FieldType::float32:
+      return "float32";
+    case FieldType::float64:
+      return "float64";
+    case FieldType::uint32:
+      return "uint32";
+    case FieldType::uint8:
+      return "uint8";
+  }
+  return "unknown";
+}
+
+bool Frame::has_field(const std::string& name) const {
+  for (const FrameField& candidate : fields)
+    if (candidate.name == name) return true;
+  return false;
+}
+
+const FrameField& Frame::field(const std::string& name) const {
+  for (const FrameField& candidate : fields)
+    if (candidate.name == name) return candidate;
+  throw FrameError("frame has no field '" + name + "'");
+}
+
+std::string Frame::metadata_value(const std::string& key, const std::string& fallback) const {
+  const auto found = metadata.find(key);
+  return found == metadata.end() ? fallback : found->second;
+}
+
+std::vector<std::uint8_t> encode_frame(const Frame& frame) {
+  MemorySink sink;
+  encode_frame_into(frame, sink);
+  return std::move(sink.bytes());
 }
 
 Frame decode_frame(const std::vector<std::uint8_t>& bytes, const std::string& source) {
@@ -218,8 +278,11 @@ Frame decode_frame(const std::vector<std::uint8_t>& bytes, const std::string& so
 }
 
 void write_frame(const std::string& path, const Frame& frame) {
-  const std::vector<std::uint8_t> bytes = encode_frame(frame);
-  write_file_atomically(path, bytes.data(), bytes.size());
+  AtomicFileWriter writer(path);
+  FileSink sink(writer);
+  encode_frame_into(frame, sink);
+  sink.flush();
+  writer.commit();
 }
 
 Frame read_frame(const std::string& path) {

@@ -1,5 +1,4 @@
 #include <catch2/catch.hpp>
-
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -52,4 +51,17 @@ TEST_CASE("damaged and truncated frames are refused by name", "[frame]") {
   std::vector<std::uint8_t> foreign(100, 'x');
   REQUIRE_THROWS_WITH(scree::io::decode_frame(foreign, "f.bin"),
                       Catch::Contains("not a Scree frame"));
+}
+
+TEST_CASE("the streamed file equals the encoded bytes, and a bad folder is named", "[frame]") {
+  const auto folder = std::filesystem::temp_directory_path() / "scree_frame_stream_test";
+  std::filesystem::create_directories(folder);
+  const std::string path = (folder / "frame.bin").string();
+  scree::io::write_frame(path, sample_frame());
+  std::ifstream in(path, std::ios::binary);
+  const std::vector<std::uint8_t> written((std::istreambuf_iterator<char>(in)),
+                                          std::istreambuf_iterator<char>());
+  REQUIRE(written == scree::io::encode_frame(sample_frame()));
+  REQUIRE_THROWS_WITH(scree::io::write_frame("/nonexistent_scree_folder/frame.bin", sample_frame()),
+                      Catch::Contains("/nonexistent_scree_folder/frame.bin"));
 }
