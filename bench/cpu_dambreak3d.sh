@@ -10,7 +10,8 @@ steps="${1:-40}"
 threads="${2:-$(nproc)}"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
-printf '%-8s %10s %8s %10s %16s %12s\n' "dp (m)" "particles" "steps" "loop (s)" "particle-steps/s" "bytes/part."
+printf '%-8s %10s %6s %9s %9s %16s %18s %11s\n' "dp (m)" "particles" "steps" "loop (s)" "cpu (s)" \
+  "particle-steps/s" "per CPU-second" "bytes/part"
 for dp in 0.025 0.014; do
   "$root/build/gencase/scree-gencase" "$root/cases/dambreak3d/case.xml" "$work/case_$dp" --dp "$dp" --quiet
   "$root/build/solver/scree-solver" "$work/case_$dp" "$work/out_$dp" --quiet --threads "$threads" \
@@ -18,9 +19,12 @@ for dp in 0.025 0.014; do
   python3 - "$work/out_$dp/run.json" "$dp" <<'PY'
 import json, sys
 run = json.load(open(sys.argv[1]))
-print(f"{sys.argv[2]:<8} {run['particles_initial']:>10} {run['steps_this_run']:>8} "
-      f"{run['loop_seconds']:>10.2f} {run['particle_steps_per_second']:>16.3e} "
-      f"{run['bytes_per_particle']:>12.0f}")
+steps = run['steps_this_run']
+per_cpu = run['particles_initial'] * steps / run['cpu_seconds']
+print(f"{sys.argv[2]:<8} {run['particles_initial']:>10} {steps:>6} {run['loop_seconds']:>9.2f} "
+      f"{run['cpu_seconds']:>9.2f} {run['particle_steps_per_second']:>16.3e} {per_cpu:>18.3e} "
+      f"{run['bytes_per_particle']:>11.0f}")
 PY
 done
+echo "load average: $(cut -d" " -f1-3 /proc/loadavg)"
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), threads $threads, $(date -u +%Y-%m-%d)"

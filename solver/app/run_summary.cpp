@@ -59,6 +59,7 @@ std::string format_run_summary(const RunSummary& s) {
       << "},\n";
   out << "  \"wall_seconds\": " << json_number(s.wall_seconds) << ",\n";
   out << "  \"loop_seconds\": " << json_number(s.loop_seconds) << ",\n";
+  out << "  \"cpu_seconds\": " << json_number(s.cpu_seconds) << ",\n";
   out << "  \"particle_steps_per_second\": " << json_number(s.particle_steps_per_second) << ",\n";
   out << "  \"bytes_per_particle\": " << json_number(s.bytes_per_particle) << ",\n";
   out << "  \"peak_resident_bytes\": " << s.peak_resident_bytes << ",\n";
@@ -72,6 +73,13 @@ std::uint64_t peak_resident_bytes() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   return static_cast<std::uint64_t>(usage.ru_maxrss) * 1024u;  // Linux reports KiB
+}
+
+double process_cpu_seconds() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
 }
 
 }  // namespace scree

@@ -23,6 +23,7 @@ struct RunSummary {
   std::uint64_t steps_at_dt_min = 0;
   double wall_seconds = 0.0;
   double loop_seconds = 0.0;
+  double cpu_seconds = 0.0;  // user + system time of the process (all threads)
   double particle_steps_per_second = 0.0;
   double bytes_per_particle = 0.0;
   std::uint64_t peak_resident_bytes = 0;
@@ -32,5 +33,6 @@ struct RunSummary {
 
 std::string format_run_summary(const RunSummary& summary);
 std::uint64_t peak_resident_bytes();
+double process_cpu_seconds();
 
 }  // namespace scree

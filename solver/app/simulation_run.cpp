@@ -249,6 +249,7 @@ RunResult run_simulation(const RunOptions& options, std::ostream& log) {
   const double time_max = parameters.time_max;
   const double time_out = parameters.time_out;
   const auto loop_start = Clock::now();
+  const double cpu_start = process_cpu_seconds();
   auto last_progress = loop_start;
   double particle_steps = 0.0;
   std::uint64_t steps_this_run = 0;
@@ -354,6 +355,7 @@ RunResult run_simulation(const RunOptions& options, std::ostream& log) {
     }
   }
   const double loop_seconds = std::chrono::duration<double>(Clock::now() - loop_start).count();
+  const double loop_cpu_seconds = process_cpu_seconds() - cpu_start;
 
   if (result.status != "unstable" && !last_state_written) {
     // The end state (TimeMax, --max-steps or a signal): one more frame so nothing is lost.
@@ -378,6 +380,7 @@ RunResult run_simulation(const RunOptions& options, std::ostream& log) {
   summary.dt_mean = counters.step > 0 ? counters.dt_sum / static_cast<double>(counters.step) : 0.0;
   summary.steps_at_dt_min = counters.steps_at_dt_min;
   summary.loop_seconds = loop_seconds;
+  summary.cpu_seconds = loop_cpu_seconds;
   summary.particle_steps_per_second = loop_seconds > 0 ? particle_steps / loop_seconds : 0.0;
   summary.peak_resident_bytes = peak_resident_bytes();
   summary.wall_seconds = std::chrono::duration<double>(Clock::now() - wall_start).count();
