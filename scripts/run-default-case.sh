@@ -7,10 +7,12 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/install-deps.sh"
 export CCACHE_DIR="${CCACHE_DIR:-$root/.cache/ccache}"
 cmake -S "$root" -B "$root/build" -G Ninja -DCMAKE_BUILD_TYPE=Release
-cmake --build "$root/build" -j "$(nproc)" --target scree-gencase scree-solver
+cmake --build "$root/build" -j "$(nproc)" --target scree-gencase scree-solver scree-postproc
 backend=auto
 output="$root/out/dambreak2d"
 rm -rf "$output"
 "$root/scripts/scree" run "$root/cases/dambreak2d/case.xml" "$output" --backend "$backend"
 echo "run summary: $output/run.json"
 cat "$output/run.json"
+"$root/scripts/scree" postproc vtk "$output" --out "$output/vtk"
+echo "open in ParaView: $output/vtk/particles.pvd"
