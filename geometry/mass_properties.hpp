@@ -14,4 +14,11 @@ struct MassProperties {
   Eigen::Matrix3d inertia_about_centre = Eigen::Matrix3d::Zero();
 };
 
+/// The same body at another uniform density (mass and inertia scale, volume and centre don't).
+inline MassProperties with_density(MassProperties properties, double density_ratio) {
+  properties.mass *= density_ratio;
+  properties.inertia_about_centre *= density_ratio;
+  return properties;
+}
+
 }  // namespace scree::geometry

@@ -168,13 +168,38 @@ VoxelizeResult voxelize_mesh(const Mesh& mesh, const Lattice& lattice,
     result.indices.push_back(index);
     result.positions.push_back(lattice.position(index));
   };
+  // The full solid, in every mode: its points (solid mode) and its mass properties, summed in
+  // index space about a reference index near the body (exact integer-valued sums).
+  openvdb::BoolTree& interior = level_set.interior->tree();
+  interior.voxelizeActiveTiles();
+  const LatticeIndex reference = lattice.index_containing(bounding_box(mesh).centre());
+  Eigen::Vector3d first = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d second = Eigen::Matrix3d::Zero();
   if (options.mode == FillMode::solid) {
-    openvdb::BoolTree& interior = level_set.interior->tree();
-    interior.voxelizeActiveTiles();
     result.indices.reserve(level_set.interior_count);
     result.positions.reserve(level_set.interior_count);
-    for (auto voxel = interior.cbeginValueOn(); voxel; ++voxel) take(voxel.getCoord());
-  } else {
+  }
+  for (auto voxel = interior.cbeginValueOn(); voxel; ++voxel) {
+    const openvdb::Coord coord = voxel.getCoord();
+    const Eigen::Vector3d relative(double(coord.x() - reference[0]),
+                                   double(coord.y() - reference[1]),
+                                   double(coord.z() - reference[2]));
+    first += relative;
+    second.noalias() += relative * relative.transpose();
+    if (options.mode == FillMode::solid) take(coord);
+  }
+  if (level_set.interior_count > 0) {
+    const double count = double(level_set.interior_count);
+    const Eigen::Vector3d mean = first / count;
+    const Eigen::Matrix3d covariance = second - count * mean * mean.transpose();  // Σ r rᵀ about R
+    const double dp = lattice.spacing;
+    result.solid_properties.volume = count * cell_volume;
+    result.solid_properties.mass = result.solid_properties.volume;  // unit density
+    result.solid_properties.centre_of_mass = lattice.position(reference) + dp * mean;
+    result.solid_properties.inertia_about_centre =
+        cell_volume * dp * dp * (covariance.trace() * Eigen::Matrix3d::Identity() - covariance);
+  }
+  if (options.mode != FillMode::solid) {
     // Shell points all lie in the narrow band, which is stored as voxels.
     const float layers = float(options.layers);
     const bool inner = options.mode == FillMode::inner_shell;

@@ -35,6 +35,7 @@
 #include <vector>
 
 #include "geometry/lattice.hpp"
+#include "geometry/mass_properties.hpp"
 #include "geometry/mesh.hpp"
 
 namespace scree::geometry {
@@ -55,12 +56,16 @@ struct VoxelizeResult {
   std::vector<LatticeIndex> indices;       ///< selected lattice points
   std::vector<Eigen::Vector3d> positions;  ///< origin + (index + 0.5) dp, same order
   std::size_t interior_count = 0;          ///< points inside the surface (all modes)
-  double mesh_volume = 0.0;                ///< m³, from the mesh (divergence theorem)
-  double count_volume = 0.0;               ///< interior_count dp³
-  double level_set_volume = 0.0;           ///< V_ls above, m³
-  double volume_tolerance = 0.0;           ///< the tolerance the guard applied
-  double level_set_relative_error = 0.0;   ///< |V_ls − V_mesh| / V_mesh (the guard's measure)
-  double count_relative_error = 0.0;       ///< |count_volume − V_mesh| / V_mesh (reported)
+  /// Mass properties of the full solid's particles (all interior points, whatever the mode),
+  /// at unit density: point masses dp³, as lattice_mass_properties would give for the solid
+  /// fill. Scale with with_density() for a material.
+  MassProperties solid_properties;
+  double mesh_volume = 0.0;               ///< m³, from the mesh (divergence theorem)
+  double count_volume = 0.0;              ///< interior_count dp³
+  double level_set_volume = 0.0;          ///< V_ls above, m³
+  double volume_tolerance = 0.0;          ///< the tolerance the guard applied
+  double level_set_relative_error = 0.0;  ///< |V_ls − V_mesh| / V_mesh (the guard's measure)
+  double count_relative_error = 0.0;      ///< |count_volume − V_mesh| / V_mesh (reported)
   // Wall-clock seconds per phase, for benchmarks.
   double seconds_level_set = 0.0;      ///< meshToSignedDistanceField
   double seconds_interior_mask = 0.0;  ///< sdfInteriorMask, counts, level-set volume

@@ -294,3 +294,27 @@ TEST_CASE("the leak guard accepts coarse but closed bodies", "[geometry][voxeliz
   CHECK_THROWS_WITH(voxelize_mesh(open, lattice, {}, "open coarse sphere"),
                     Catch::Contains("open coarse sphere") && Catch::Contains("leaks"));
 }
+
+TEST_CASE("every mode reports the mass properties of the full solid", "[geometry][voxelize]") {
+  Lattice lattice;
+  lattice.spacing = 0.05;
+  lattice.origin = Eigen::Vector3d(100.0, -3.0, 0.01);  // far from zero: sums stay exact
+  const Mesh sphere = make_icosphere(0.4, 4, Eigen::Vector3d(100.3, -2.9, 0.2));
+  const VoxelizeResult solid = voxelize_mesh(sphere, lattice);
+  const MassProperties from_points = lattice_mass_properties(solid.positions, 0.05, 1.0);
+  for (FillMode mode : {FillMode::solid, FillMode::inner_shell, FillMode::outer_shell}) {
+    VoxelizeOptions options;
+    options.mode = mode;
+    options.layers = 2;
+    const VoxelizeResult voxels = voxelize_mesh(sphere, lattice, options);
+    const MassProperties& p = voxels.solid_properties;
+    CHECK(p.volume == Approx(from_points.volume).epsilon(1e-12));
+    CHECK((p.centre_of_mass - from_points.centre_of_mass).norm() < 1e-10);
+    CHECK((p.inertia_about_centre - from_points.inertia_about_centre).norm() <
+          1e-9 * from_points.inertia_about_centre.norm());
+  }
+  const MassProperties granite = with_density(from_points, 2650.0);
+  CHECK(granite.mass == Approx(2650.0 * from_points.volume));
+  CHECK(granite.inertia_about_centre(0, 0) ==
+        Approx(2650.0 * from_points.inertia_about_centre(0, 0)));
+}
