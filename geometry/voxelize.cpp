@@ -170,7 +170,9 @@ VoxelizeResult voxelize_mesh(const Mesh& mesh, const Lattice& lattice,
   };
   // The full solid, in every mode: its points (solid mode) and its mass properties, summed in
   // index space about a reference index near the body (exact integer-valued sums).
+  // Walls (outer shells) skip this: a tank's interior can hold far more points than its walls.
   openvdb::BoolTree& interior = level_set.interior->tree();
+  if (options.mode == FillMode::outer_shell) interior.clear();
   interior.voxelizeActiveTiles();
   const LatticeIndex reference = lattice.index_containing(bounding_box(mesh).centre());
   Eigen::Vector3d first = Eigen::Vector3d::Zero();
@@ -188,7 +190,7 @@ VoxelizeResult voxelize_mesh(const Mesh& mesh, const Lattice& lattice,
     second.noalias() += relative * relative.transpose();
     if (options.mode == FillMode::solid) take(coord);
   }
-  if (level_set.interior_count > 0) {
+  if (options.mode != FillMode::outer_shell && level_set.interior_count > 0) {
     const double count = double(level_set.interior_count);
     const Eigen::Vector3d mean = first / count;
     const Eigen::Matrix3d covariance = second - count * mean * mean.transpose();  // Σ r rᵀ about R

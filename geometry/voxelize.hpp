@@ -56,9 +56,9 @@ struct VoxelizeResult {
   std::vector<LatticeIndex> indices;       ///< selected lattice points
   std::vector<Eigen::Vector3d> positions;  ///< origin + (index + 0.5) dp, same order
   std::size_t interior_count = 0;          ///< points inside the surface (all modes)
-  /// Mass properties of the full solid's particles (all interior points, whatever the mode),
-  /// at unit density: point masses dp³, as lattice_mass_properties would give for the solid
-  /// fill. Scale with with_density() for a material.
+  /// Mass properties of the full solid's particles (all interior points, for solid and
+  /// inner_shell modes; left zero for outer_shell, i.e. walls), at unit density: point masses
+  /// dp³, as lattice_mass_properties gives for the solid fill. Scale with with_density().
   MassProperties solid_properties;
   double mesh_volume = 0.0;               ///< m³, from the mesh (divergence theorem)
   double count_volume = 0.0;              ///< interior_count dp³

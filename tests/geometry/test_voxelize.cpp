@@ -295,14 +295,18 @@ TEST_CASE("the leak guard accepts coarse but closed bodies", "[geometry][voxeliz
                     Catch::Contains("open coarse sphere") && Catch::Contains("leaks"));
 }
 
-TEST_CASE("every mode reports the mass properties of the full solid", "[geometry][voxelize]") {
+TEST_CASE("solid and shell bodies report the mass properties of the full solid",
+          "[geometry][voxelize]") {
   Lattice lattice;
   lattice.spacing = 0.05;
   lattice.origin = Eigen::Vector3d(100.0, -3.0, 0.01);  // far from zero: sums stay exact
   const Mesh sphere = make_icosphere(0.4, 4, Eigen::Vector3d(100.3, -2.9, 0.2));
   const VoxelizeResult solid = voxelize_mesh(sphere, lattice);
   const MassProperties from_points = lattice_mass_properties(solid.positions, 0.05, 1.0);
-  for (FillMode mode : {FillMode::solid, FillMode::inner_shell, FillMode::outer_shell}) {
+  VoxelizeOptions wall;
+  wall.mode = FillMode::outer_shell;
+  CHECK(voxelize_mesh(sphere, lattice, wall).solid_properties.mass == 0.0);  // walls: none
+  for (FillMode mode : {FillMode::solid, FillMode::inner_shell}) {
     VoxelizeOptions options;
     options.mode = mode;
     options.layers = 2;
