@@ -41,6 +41,11 @@ if [ "${SCREE_BENCH_TESTS:-1}" != 0 ]; then
     SCREE_GPU_CASES="$work/cases" "$build/tests/gpu/$test" --durations yes 2>&1 |
       tee "$out/$test.log" || status=1
   done
+  echo "== gpu_validation_tests (tests/validation with --backend gpu)"
+  mkdir -p "$work/validation"
+  (cd "$work/validation" && SCREE_SOURCE_DIR="$OLDPWD" SCREE_GENCASE="$OLDPWD/$tools/scree-gencase" \
+    SCREE_SOLVER="$OLDPWD/$build/solver/scree-solver" "$OLDPWD/$build/tests/gpu/gpu_validation_tests" \
+    --durations yes) 2>&1 | tee "$out/gpu_validation_tests.log" || status=1
   if [ "${SCREE_BENCH_SANITIZE:-0}" != 0 ]; then  # small cases under compute-sanitizer memcheck
     compute-sanitizer --tool memcheck --error-exitcode 9 "$build/tests/gpu/gpu_parity_tests" \
       "*the same particles are lost*" 2>&1 |
