@@ -34,6 +34,7 @@ if(TARGET scree_geometry)
   # PUBLIC: the executable and the tests see it too.
   target_compile_definitions(scree_gencase_core PUBLIC SCREE_GENCASE_HAVE_GEOMETRY=1)
   target_link_libraries(scree_gencase_core PUBLIC scree_geometry)
+  target_sources(scree_gencase_core PRIVATE mesh_shapes.cpp)
   message(STATUS "Scree: gencase with geometry (meshes, check)")
 else()
   message(STATUS "Scree: gencase without geometry (boxes only; `check` unavailable)")

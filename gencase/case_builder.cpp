@@ -11,6 +11,7 @@
 
 #include "gencase/box_shapes.hpp"
 #include "gencase/lattice.hpp"
+#include "gencase/mesh_shapes.hpp"
 #include "gencase/parameter_resolution.hpp"
 #include "solver/physics/particle_kind.hpp"
 
@@ -18,19 +19,28 @@ namespace scree::gencase {
 
 namespace {
 
-// The extension point for <mesh>: geometry/ will voxelize meshes onto the same lattice and
-// hand back lattice indices to merge with the boxes' ones. Until that is wired in, a mesh is
-// an error that says so, never silently ignored.
-[[noreturn]] void reject_mesh(const MeshDescription& mesh) {
+// Meshes need the geometry library (import, repair, voxelization); without it they are an
+// error that says so, never silently ignored.
+std::vector<MeshShape> build_mesh_shapes(const CaseDescription& description,
+                                         const io::CaseParameters& parameters) {
+  std::vector<MeshShape> shapes;
+  std::uint32_t body_count = 0;
+  for (std::size_t i = 0; i < description.meshes.size(); ++i) {
+    const MeshDescription& mesh = description.meshes[i];
 #if defined(SCREE_GENCASE_HAVE_GEOMETRY)
-  throw GencaseError(mesh.location,
-                     "meshes are not wired into scree-gencase yet (boxes only); describe the "
-                     "shape with <box> elements for now");
+    shapes.push_back(build_mesh_shape(mesh, parameters, body_count));
+    shapes.back().mesh_index = i;
+    if (mesh.role == ShapeRole::body) ++body_count;
 #else
-  throw GencaseError(mesh.location,
-                     "mesh support requires the geometry library; this scree-gencase was built "
-                     "without it (configure with -DSCREE_WITH_GEOMETRY=ON) or use <box> elements");
+    (void)parameters;
+    (void)body_count;
+    throw GencaseError(
+        mesh.location,
+        "mesh support requires the geometry library; this scree-gencase was built "
+        "without it (configure with -DSCREE_WITH_GEOMETRY=ON) or use <box> elements");
 #endif
+  }
+  return shapes;
 }
 
 struct IndexedShape {
@@ -50,7 +60,8 @@ class DomainCheck {
  public:
   explicit DomainCheck(const io::CaseParameters& p) : p_(p) {}
 
-  void require_inside(const LatticeIndex& index, const BoxDescription& box) const {
+  void require_inside(const LatticeIndex& index, const SourceLocation& location, ShapeRole role,
+                      const char* shape) const {
     for (int axis = 0; axis < 3; ++axis) {
       if (p_.dimensions == 2 && axis == 1) continue;
       const double coordinate = lattice_coordinate(index[axis], p_.dp);
@@ -58,18 +69,37 @@ class DomainCheck {
       if (coordinate >= p_.domain_min[axis] - slack && coordinate <= p_.domain_max[axis] + slack)
         continue;
       std::ostringstream message;
-      message << "a " << shape_role_name(box.role) << " particle at "
+      message << "a " << shape_role_name(role) << " particle at "
               << "xyz"[axis] << " = " << coordinate << " lies outside the domain ["
               << p_.domain_min[axis] << ", " << p_.domain_max[axis]
               << "] of <geometry>; enlarge domain_min/domain_max (wall "
-              << "layers reach layers*dp beyond a tank) or move the box";
-      throw GencaseError(box.location, message.str());
+              << "layers reach layers*dp beyond a tank) or move the " << shape;
+      throw GencaseError(location, message.str());
     }
+  }
+  void require_inside(const LatticeIndex& index, const BoxDescription& box) const {
+    require_inside(index, box.location, box.role, "box");
+  }
+  void require_inside(const LatticeIndex& index, const MeshDescription& mesh) const {
+    require_inside(index, mesh.location, mesh.role, "mesh");
   }
 
  private:
   const io::CaseParameters& p_;
 };
+
+std::string describe_point(const LatticeIndex& index, double dp) {
+  std::ostringstream out;
+  out << "(" << lattice_coordinate(index[0], dp) << ", " << lattice_coordinate(index[1], dp) << ", "
+      << lattice_coordinate(index[2], dp) << ")";
+  return out.str();
+}
+
+std::string describe_shape(const SourceLocation& location, const char* role,
+                           const std::string& detail) {
+  return std::string("the ") + role + " " + location.element + " at line " +
+         std::to_string(location.line) + detail;
+}
 
 // Appends a zero-filled field of `components` values per particle to `frame` and writes values
 // straight into its bytes (little-endian host, as the frame format is).
@@ -96,12 +126,11 @@ class FieldFiller {
 }  // namespace
 
 GeneratedCase build_case(const CaseDescription& description) {
-  if (!description.meshes.empty()) reject_mesh(description.meshes.front());
-
   GeneratedCase result;
   io::CaseParameters p = description.parameters;
   GenerationStatistics& statistics = result.statistics;
   statistics.particles_per_box.assign(description.boxes.size(), 0);
+  statistics.particles_per_mesh.assign(description.meshes.size(), 0);
 
   std::vector<IndexedShape> boundary_shapes, fluid_shapes, void_shapes;
   for (std::size_t i = 0; i < description.boxes.size(); ++i) {
@@ -111,7 +140,26 @@ GeneratedCase build_case(const CaseDescription& description) {
     if (box.role == ShapeRole::fluid) fluid_shapes.push_back(std::move(shape));
     if (box.role == ShapeRole::void_region) void_shapes.push_back(std::move(shape));
   }
-  if (fluid_shapes.empty()) {
+  // Meshes: imported, repaired and voxelized (each error names the mesh's element and file).
+  std::vector<MeshShape> boundary_meshes, fluid_meshes, void_meshes, body_meshes;
+  for (MeshShape& shape : build_mesh_shapes(description, p)) {
+    statistics.meshes.push_back(shape.summary);
+    switch (description.meshes[shape.mesh_index].role) {
+      case ShapeRole::boundary:
+        boundary_meshes.push_back(std::move(shape));
+        break;
+      case ShapeRole::fluid:
+        fluid_meshes.push_back(std::move(shape));
+        break;
+      case ShapeRole::void_region:
+        void_meshes.push_back(std::move(shape));
+        break;
+      case ShapeRole::body:
+        body_meshes.push_back(std::move(shape));
+        break;
+    }
+  }
+  if (fluid_shapes.empty() && fluid_meshes.empty()) {
     throw GencaseError(description.geometry_location,
                        "the case has no fluid; add <box role=\"fluid\" min=\"...\" max=\"...\"/>");
   }
@@ -127,12 +175,18 @@ GeneratedCase build_case(const CaseDescription& description) {
     }
   }
   const DomainCheck domain(p);
+  const auto in_boundary_mesh = [&](std::uint64_t key, std::size_t end) {
+    for (std::size_t i = 0; i < end; ++i)
+      if (boundary_meshes[i].contains_key(key)) return true;
+    return false;
+  };
 
   // Boundary particles: each lattice point once, in lattice order.
   std::vector<std::uint64_t> boundary_keys;
   {
     std::uint64_t capacity = 0;
     for (const IndexedShape& s : boundary_shapes) capacity += s.shape.count();
+    for (const MeshShape& s : boundary_meshes) capacity += s.keys.size();
     boundary_keys.reserve(capacity);
   }
   for (std::size_t i = 0; i < boundary_shapes.size(); ++i) {
@@ -145,14 +199,94 @@ GeneratedCase build_case(const CaseDescription& description) {
       ++placed;
     });
   }
+  for (std::size_t i = 0; i < boundary_meshes.size(); ++i) {
+    const MeshDescription& mesh = description.meshes[boundary_meshes[i].mesh_index];
+    std::uint64_t& placed = statistics.particles_per_mesh[boundary_meshes[i].mesh_index];
+    for (const std::uint64_t key : boundary_meshes[i].keys) {
+      const LatticeIndex index = unpack_lattice_key(key);
+      if (any_contains(boundary_shapes, boundary_shapes.size(), index) || in_boundary_mesh(key, i))
+        continue;  // a boundary box or an earlier boundary mesh has it
+      domain.require_inside(index, mesh);
+      boundary_keys.push_back(key);
+      ++placed;
+    }
+  }
   if (!std::is_sorted(boundary_keys.begin(), boundary_keys.end()))
     std::sort(boundary_keys.begin(), boundary_keys.end());
 
-  // Fluid particles, with the fluid box each came from (for its density).
+  // Body particles: a body never overlaps a wall or another body.
+  io::BodyTable bodies;
+  std::uint64_t body_total = 0;
+  for (std::size_t b = 0; b < body_meshes.size(); ++b) {
+    const MeshShape& body = body_meshes[b];
+    const MeshDescription& mesh = description.meshes[body.mesh_index];
+    for (const std::uint64_t key : body.keys) {
+      const LatticeIndex index = unpack_lattice_key(key);
+      std::string other;
+      for (const IndexedShape& wall : boundary_shapes) {
+        if (!wall.shape.contains(index)) continue;
+        other = describe_shape(description.boxes[wall.box_index].location, "boundary", "");
+        break;
+      }
+      for (std::size_t i = 0; other.empty() && i < boundary_meshes.size(); ++i) {
+        if (!boundary_meshes[i].contains_key(key)) continue;
+        const MeshDescription& wall = description.meshes[boundary_meshes[i].mesh_index];
+        other = describe_shape(wall.location, "boundary", " (" + wall.file + ")");
+      }
+      for (std::size_t i = 0; other.empty() && i < b; ++i) {
+        if (!body_meshes[i].contains_key(key)) continue;
+        const MeshDescription& earlier = description.meshes[body_meshes[i].mesh_index];
+        other = describe_shape(earlier.location, "body",
+                               " ('" + earlier.name + "', " + earlier.file + ")");
+      }
+      if (!other.empty()) {
+        throw GencaseError(mesh.location,
+                           "body '" + mesh.name + "' (" + mesh.file + ") overlaps " + other +
+                               " at the lattice point " + describe_point(index, p.dp) +
+                               "; a body may not overlap walls or other bodies: move or shrink "
+                               "one of them");
+      }
+      domain.require_inside(index, mesh);
+    }
+    io::BodyRecord record = *body.body;
+    record.particle_count = body.keys.size();
+    statistics.particles_per_mesh[body.mesh_index] = body.keys.size();
+    body_total += body.keys.size();
+    bodies.bodies.push_back(record);
+  }
+
+  // Fluid particles, with the fluid shape each came from (for its density): boundary and bodies
+  // win over fluid, void removes fluid.
+  const auto fluid_point_survives = [&](const LatticeIndex& index, std::uint64_t key) {
+    if (any_contains(boundary_shapes, boundary_shapes.size(), index) ||
+        in_boundary_mesh(key, boundary_meshes.size())) {
+      ++statistics.fluid_removed_by_boundary;
+      return false;
+    }
+    for (const MeshShape& body : body_meshes) {
+      if (!body.contains_key(key)) continue;
+      ++statistics.fluid_removed_by_body;
+      return false;
+    }
+    for (const IndexedShape& void_shape : void_shapes) {
+      if (!void_shape.shape.contains(index)) continue;
+      ++statistics.fluid_removed_by_void;
+      ++statistics.particles_per_box[void_shape.box_index];
+      return false;
+    }
+    for (const MeshShape& void_mesh : void_meshes) {
+      if (!void_mesh.contains_key(key)) continue;
+      ++statistics.fluid_removed_by_void;
+      ++statistics.particles_per_mesh[void_mesh.mesh_index];
+      return false;
+    }
+    return true;
+  };
   std::vector<std::pair<std::uint64_t, std::uint32_t>> fluid_points;
   {
     std::uint64_t capacity = 0;
     for (const IndexedShape& s : fluid_shapes) capacity += s.shape.count();
+    for (const MeshShape& s : fluid_meshes) capacity += s.keys.size();
     fluid_points.reserve(capacity);
   }
   for (std::size_t i = 0; i < fluid_shapes.size(); ++i) {
@@ -160,38 +294,47 @@ GeneratedCase build_case(const CaseDescription& description) {
     std::uint64_t& placed = statistics.particles_per_box[fluid_shapes[i].box_index];
     fluid_shapes[i].shape.for_each_index([&](const LatticeIndex& index) {
       if (any_contains(fluid_shapes, i, index)) return;  // an earlier fluid box has it
-      if (any_contains(boundary_shapes, boundary_shapes.size(), index)) {
-        ++statistics.fluid_removed_by_boundary;  // boundary wins over fluid
-        return;
-      }
-      for (const IndexedShape& void_shape : void_shapes) {
-        if (!void_shape.shape.contains(index)) continue;
-        ++statistics.fluid_removed_by_void;  // void removes fluid
-        ++statistics.particles_per_box[void_shape.box_index];
-        return;
-      }
+      const std::uint64_t key = pack_lattice_key(index);
+      if (!fluid_point_survives(index, key)) return;
       domain.require_inside(index, box);
-      fluid_points.emplace_back(pack_lattice_key(index), static_cast<std::uint32_t>(i));
+      fluid_points.emplace_back(key, static_cast<std::uint32_t>(i));
       ++placed;
     });
   }
+  // Fluid meshes come after the fluid boxes (sources numbered after them; density rhop0).
+  for (std::size_t i = 0; i < fluid_meshes.size(); ++i) {
+    const MeshDescription& mesh = description.meshes[fluid_meshes[i].mesh_index];
+    std::uint64_t& placed = statistics.particles_per_mesh[fluid_meshes[i].mesh_index];
+    for (const std::uint64_t key : fluid_meshes[i].keys) {
+      const LatticeIndex index = unpack_lattice_key(key);
+      if (any_contains(fluid_shapes, fluid_shapes.size(), index)) continue;
+      bool earlier = false;
+      for (std::size_t j = 0; j < i && !earlier; ++j) earlier = fluid_meshes[j].contains_key(key);
+      if (earlier || !fluid_point_survives(index, key)) continue;
+      domain.require_inside(index, mesh);
+      fluid_points.emplace_back(key, static_cast<std::uint32_t>(fluid_shapes.size() + i));
+      ++placed;
+    }
+  }
   if (fluid_points.empty()) {
     throw GencaseError(description.geometry_location,
-                       "every fluid point is covered by a boundary or void box (" +
+                       "every fluid point is covered by a boundary, body or void shape (" +
                            std::to_string(statistics.fluid_removed_by_boundary) + " by boundary, " +
+                           std::to_string(statistics.fluid_removed_by_body) + " by bodies, " +
                            std::to_string(statistics.fluid_removed_by_void) +
-                           " by void), so the case has no fluid; move the fluid box");
+                           " by void), so the case has no fluid; move the fluid shape");
   }
   if (!std::is_sorted(fluid_points.begin(), fluid_points.end()))
     std::sort(fluid_points.begin(), fluid_points.end());
 
-  const std::uint64_t total = boundary_keys.size() + fluid_points.size();
+  const std::uint64_t total = boundary_keys.size() + body_total + fluid_points.size();
   if (total > std::numeric_limits<std::uint32_t>::max()) {
     throw GencaseError(description.geometry_location, "more than 2^32 particles (" +
                                                           std::to_string(total) +
                                                           "); ids are uint32, use a larger dp");
   }
   statistics.boundary_count = boundary_keys.size();
+  statistics.body_count = body_total;
   statistics.fluid_count = fluid_points.size();
 
   // Resolved parameters: sorted by z first, so the fluid's z extent is at the ends.
@@ -200,7 +343,7 @@ GeneratedCase build_case(const CaseDescription& description) {
   extent.max_z = lattice_coordinate(unpack_lattice_key(fluid_points.back().first)[2], p.dp);
   try {
     resolve_parameters(p, description.speed_of_sound_given, description.fluid_height, extent,
-                       statistics.fluid_count, statistics.boundary_count);
+                       statistics.fluid_count, statistics.boundary_count + statistics.body_count);
   } catch (const std::invalid_argument& error) {
     throw GencaseError(description.constants_location, error.what());
   }
@@ -219,16 +362,26 @@ GeneratedCase build_case(const CaseDescription& description) {
   frame.metadata["case_file"] = description.source_file;
 
   // Each field is filled in place in the frame's own bytes (no second copy of the particle
-  // data: at 15 M particles that is most of the time and memory).
+  // data: at 15 M particles that is most of the time and memory). Order: boundary, then each
+  // body in index order, then fluid.
   const std::uint64_t boundary_total = boundary_keys.size();
+  const std::uint64_t fluid_start = boundary_total + body_total;
   frame.fields.reserve(5);  // so that no field moves while a FieldFiller points into it
   FieldFiller<std::uint32_t> ids(frame, "id", 1);
   for (std::uint64_t i = 0; i < total; ++i) ids.set(i, static_cast<std::uint32_t>(i));
 
   FieldFiller<std::uint32_t> kinds(frame, "kind", 1);
-  for (std::uint64_t i = 0; i < total; ++i)
-    kinds.set(
-        i, make_particle_kind(i < boundary_total ? ParticleType::boundary : ParticleType::fluid));
+  for (std::uint64_t i = 0; i < boundary_total; ++i)
+    kinds.set(i, make_particle_kind(ParticleType::boundary));
+  {
+    std::uint64_t particle = boundary_total;
+    for (std::uint32_t b = 0; b < body_meshes.size(); ++b) {
+      for (std::size_t k = 0; k < body_meshes[b].keys.size(); ++k)
+        kinds.set(particle++, make_particle_kind(ParticleType::body, b));
+    }
+  }
+  for (std::uint64_t i = fluid_start; i < total; ++i)
+    kinds.set(i, make_particle_kind(ParticleType::fluid));
 
   FieldFiller<double> positions(frame, "position", 3);
   const auto store_position = [&](std::uint64_t particle, std::uint64_t key) {
@@ -239,8 +392,13 @@ GeneratedCase build_case(const CaseDescription& description) {
   };
   for (std::uint64_t i = 0; i < boundary_total; ++i) store_position(i, boundary_keys[i]);
   boundary_keys = {};
+  {
+    std::uint64_t particle = boundary_total;
+    for (const MeshShape& body : body_meshes)
+      for (const std::uint64_t key : body.keys) store_position(particle++, key);
+  }
   for (std::uint64_t i = 0; i < fluid_points.size(); ++i)
-    store_position(boundary_total + i, fluid_points[i].first);
+    store_position(fluid_start + i, fluid_points[i].first);
 
   FieldFiller<float> velocities(frame, "velocity", 3);  // zero-initialised: at rest
 
@@ -249,12 +407,15 @@ GeneratedCase build_case(const CaseDescription& description) {
   for (std::uint64_t i = 0; i < total; ++i)
     densities.set(i, static_cast<float>(p.reference_density));
   for (std::uint64_t i = 0; i < fluid_points.size(); ++i) {
-    const BoxDescription& box = description.boxes[fluid_shapes[fluid_points[i].second].box_index];
+    const std::uint32_t source = fluid_points[i].second;
+    if (source >= fluid_shapes.size()) continue;  // a fluid mesh: rhop0
+    const BoxDescription& box = description.boxes[fluid_shapes[source].box_index];
     if (!box.hydrostatic) continue;
     const double z = lattice_coordinate(unpack_lattice_key(fluid_points[i].first)[2], p.dp);
-    densities.set(boundary_total + i, static_cast<float>(hydrostatic_density(p, box.max[2] - z)));
+    densities.set(fluid_start + i, static_cast<float>(hydrostatic_density(p, box.max[2] - z)));
   }
 
+  if (!bodies.bodies.empty()) result.data.bodies = std::move(bodies);
   result.data.parameters = p;
   return result;
 }

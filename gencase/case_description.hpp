@@ -14,7 +14,7 @@
 
 namespace scree::gencase {
 
-enum class ShapeRole { fluid, boundary, void_region };
+enum class ShapeRole { fluid, boundary, void_region, body };
 const char* shape_role_name(ShapeRole role);
 
 // side="outside": a tank, wall layers outside the box surface; side="inside": a solid obstacle,
@@ -43,11 +43,33 @@ struct BoxDescription {
   bool hydrostatic = false;
 };
 
-// The extension point for meshes: read and kept as written, turned into particles by the
-// geometry library once it is wired in (case_builder.cpp says what happens today).
+// How a body mesh is filled: every lattice point inside (solid), or only the `layers` layers
+// below its surface (shell: the particles within the kernel support of the fluid); the mass
+// properties are those of the full solid either way.
+enum class BodyFill { solid, shell };
+
+// <mesh file units role .../>: a closed surface (STL, OBJ, PLY, ...) imported, checked and
+// repaired, placed and voxelized onto the case lattice (mesh_shapes.hpp).
 struct MeshDescription {
   SourceLocation location;
-  std::map<std::string, std::string> attributes;  // as written
+  std::string file;           // as written (relative to the case XML's folder)
+  std::string resolved_path;  // the file to open
+  std::string units = "m";    // m | cm | mm
+  ShapeRole role = ShapeRole::boundary;
+  // Placement: scale (per axis), then rotation about the fixed x, then y, then z axes
+  // (R = Rz Ry Rx, degrees), then translation (metres).
+  std::array<double, 3> scale = {1, 1, 1};
+  std::array<double, 3> rotate_degrees = {0, 0, 0};
+  std::array<double, 3> translate = {0, 0, 0};
+  // Boundary meshes: wall layers outside the surface (a tank) or inside it (an obstacle).
+  BoxSide side = BoxSide::outside;
+  int layers = 3;           // boundary layers, or the shell thickness of a body (fill="shell")
+  bool all_layers = false;  // layers="all" (boundary, side="inside"): the whole solid
+  // Bodies only.
+  std::string name;      // unique; defaults to the file's stem
+  std::string material;  // a name in the materials XML (stored; checked by the bodies issue)
+  double density = 0.0;  // kg/m^3
+  BodyFill fill = BodyFill::solid;
 };
 
 struct CaseDescription {

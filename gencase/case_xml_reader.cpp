@@ -7,7 +7,9 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
+#include <vector>
 
 #include "gencase/xml_attributes.hpp"
 
@@ -21,6 +23,8 @@ const char* shape_role_name(ShapeRole role) {
       return "boundary";
     case ShapeRole::void_region:
       return "void";
+    case ShapeRole::body:
+      return "body";
   }
   return "?";
 }
@@ -217,13 +221,138 @@ BoxDescription read_box(const XMLElement& element, const CaseDescription& descri
   return box;
 }
 
-// <mesh .../>: kept as written; case_builder.cpp decides what it can do with it.
+// scale="2" or scale="1 2 1": positive factors per axis.
+std::array<double, 3> parse_scale(const std::string& text, const XmlAttributes& attributes) {
+  const auto fail = [&]() {
+    attributes.fail("scale=\"" + text +
+                    "\" must be one positive number or three (x y z), e.g. scale=\"0.5\"");
+  };
+  std::istringstream in(text);
+  std::vector<double> values;
+  for (std::string word; in >> word;) {
+    std::size_t used = 0;
+    double value = 0;
+    try {
+      value = std::stod(word, &used);
+    } catch (const std::exception&) {
+      fail();
+    }
+    if (used != word.size() || !std::isfinite(value) || !(value > 0)) fail();
+    values.push_back(value);
+  }
+  if (values.size() == 1) return {values[0], values[0], values[0]};
+  if (values.size() != 3) fail();
+  return {values[0], values[1], values[2]};
+}
+
+// A body name ends up in bodies.txt ("name = ...") and in messages.
+bool is_valid_body_name(const std::string& name) {
+  if (name.empty() || name.size() > 200) return false;
+  for (char c : name)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.'))
+      return false;
+  return true;
+}
+
+// <mesh role file units [scale rotate_deg translate] [side layers] [name material density fill]/>
 MeshDescription read_mesh(const XMLElement& element, const CaseDescription& description) {
+  XmlAttributes attributes(element, description.source_file);
   MeshDescription mesh;
-  mesh.location = location_of(element, description.source_file);
-  for (const tinyxml2::XMLAttribute* attribute = element.FirstAttribute(); attribute != nullptr;
-       attribute = attribute->Next())
-    mesh.attributes[to_lower(attribute->Name())] = attribute->Value();
+  mesh.location = attributes.location();
+  if (description.parameters.dimensions != 3) {
+    attributes.fail(
+        "meshes need a 3D case (dimensions=\"3\"); a 2D case (x-z plane) takes <box> shapes "
+        "only");
+  }
+  if (!attributes.has("role")) {
+    attributes.fail(
+        "required attribute 'role' is missing; add role=\"boundary\", \"fluid\", \"body\" or "
+        "\"void\"");
+  }
+  const std::string role = *attributes.choice("role", {"boundary", "fluid", "body", "void"});
+  mesh.role = role == "fluid"      ? ShapeRole::fluid
+              : role == "boundary" ? ShapeRole::boundary
+              : role == "body"     ? ShapeRole::body
+                                   : ShapeRole::void_region;
+  mesh.file = attributes.required_text("file");
+  require(!mesh.file.empty(), attributes, "file=\"\" is empty; give the mesh file's path");
+  const std::filesystem::path file_path(mesh.file);
+  mesh.resolved_path =
+      file_path.is_absolute()
+          ? mesh.file
+          : (std::filesystem::path(description.source_file).parent_path() / file_path).string();
+  if (!attributes.has("units")) {
+    attributes.fail(
+        "required attribute 'units' is missing; mesh files carry no unit, so say which: "
+        "units=\"m\", \"cm\" or \"mm\"");
+  }
+  mesh.units = *attributes.choice("units", {"m", "cm", "mm"});
+  if (const auto scale = attributes.take("scale")) mesh.scale = parse_scale(*scale, attributes);
+  if (const auto rotation = attributes.vector3("rotate_deg")) mesh.rotate_degrees = *rotation;
+  if (const auto translation = attributes.vector3("translate")) mesh.translate = *translation;
+
+  auto reject_for_role = [&](const char* name, const char* applies_to) {
+    if (attributes.has(name)) {
+      attributes.fail(std::string("attribute '") + name + "' does not apply to a " + role +
+                      " mesh (only to " + applies_to + " meshes); remove it");
+    }
+  };
+  std::optional<std::string> layers = attributes.take("layers");
+  if (mesh.role == ShapeRole::boundary) {
+    const std::string side = attributes.choice("side", {"outside", "inside"}).value_or("outside");
+    mesh.side = side == "inside" ? BoxSide::inside : BoxSide::outside;
+    if (layers && to_lower(*layers) == "all") {
+      if (mesh.side != BoxSide::inside)
+        attributes.fail(
+            "layers=\"all\" fills the mesh, which only makes sense with side=\"inside\"");
+      mesh.all_layers = true;
+    } else if (layers) {
+      mesh.layers = parse_layer_count(*layers, attributes);
+    }
+  } else {
+    reject_for_role("side", "boundary");
+  }
+  if (mesh.role == ShapeRole::body) {
+    mesh.name = attributes.take("name").value_or(file_path.stem().string());
+    require(is_valid_body_name(mesh.name), attributes,
+            "body name \"" + mesh.name +
+                "\" must be letters, digits, '_', '-' or '.'; give name=\"...\"");
+    mesh.material = attributes.required_text("material");
+    require(is_valid_body_name(mesh.material), attributes,
+            "material=\"" + mesh.material +
+                "\" must be a material name (letters, digits, '_', '-' or '.')");
+    if (!attributes.has("density")) {
+      attributes.fail(
+          "required attribute 'density' is missing; give the body's density in kg/m3, e.g. "
+          "density=\"2650\" (until the materials XML provides it)");
+    }
+    mesh.density = *attributes.number("density");
+    require(mesh.density > 0, attributes, "density must be positive (kg/m3, 2650 for granite)");
+    const std::string fill = attributes.choice("fill", {"solid", "shell"}).value_or("solid");
+    mesh.fill = fill == "shell" ? BodyFill::shell : BodyFill::solid;
+    if (mesh.fill == BodyFill::shell) {
+      if (!layers) {
+        attributes.fail(
+            "fill=\"shell\" needs layers=\"N\", the shell thickness in particle layers (the "
+            "kernel support 2h/dp is usual)");
+      }
+      mesh.layers = parse_layer_count(*layers, attributes);
+    } else if (layers) {
+      attributes.fail(
+          "layers applies to a body with fill=\"shell\" only; remove it or add "
+          "fill=\"shell\"");
+    }
+  } else {
+    reject_for_role("name", "body");
+    reject_for_role("material", "body");
+    reject_for_role("density", "body");
+    reject_for_role("fill", "body");
+  }
+  if (layers && mesh.role != ShapeRole::boundary && mesh.role != ShapeRole::body) {
+    attributes.fail("attribute 'layers' does not apply to a " + role +
+                    " mesh (only to boundary meshes and shell bodies); remove it");
+  }
+  attributes.finish();
   require_no_children(element, description.source_file);
   return mesh;
 }
@@ -256,6 +385,17 @@ void read_geometry(const XMLElement& element, const ReadOptions& options,
       description.boxes.push_back(read_box(*child, description));
     } else if (name == "mesh") {
       description.meshes.push_back(read_mesh(*child, description));
+      const MeshDescription& mesh = description.meshes.back();
+      for (std::size_t i = 0; i + 1 < description.meshes.size(); ++i) {
+        const MeshDescription& other = description.meshes[i];
+        if (mesh.role == ShapeRole::body && other.role == ShapeRole::body &&
+            other.name == mesh.name) {
+          throw GencaseError(mesh.location, "body name \"" + mesh.name +
+                                                "\" is already used by the body at line " +
+                                                std::to_string(other.location.line) +
+                                                "; give each body a unique name=\"...\"");
+        }
+      }
     } else {
       throw GencaseError(location_of(*child, description.source_file),
                          "unknown element inside <geometry>; it holds <box> and <mesh>");

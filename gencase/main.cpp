@@ -1,4 +1,4 @@
-// scree-gencase: case XML -> case directory (parameters.txt + particles.bin).
+// scree-gencase: case XML -> case directory (parameters.txt + particles.bin [+ bodies.txt]).
 //
 //   scree-gencase CASE.xml OUTPUT_CASE_DIR [--dp VALUE] [--quiet]
 //   scree-gencase check MESHFILE [--units mm|cm|m]
@@ -30,7 +30,8 @@ constexpr int kExitUsage = 2;
 void print_usage(std::ostream& out) {
   out << "usage:\n"
          "  scree-gencase CASE.xml OUTPUT_CASE_DIR [--dp VALUE] [--quiet]\n"
-         "      reads the case XML and writes OUTPUT_CASE_DIR/parameters.txt and particles.bin\n"
+         "      reads the case XML and writes OUTPUT_CASE_DIR/parameters.txt, particles.bin and,\n"
+         "      when the case has bodies, bodies.txt\n"
          "      --dp VALUE   overrides <geometry dp=...> (resolution studies)\n"
          "      --quiet      prints nothing but errors\n"
          "  scree-gencase check MESHFILE [--units mm|cm|m]\n"
@@ -119,6 +120,14 @@ int run_generate(const std::vector<std::string>& arguments) {
         scree::gencase::read_case_xml(case_file, options);
     const scree::gencase::GeneratedCase generated = scree::gencase::build_case(description);
     const auto built = std::chrono::steady_clock::now();
+    // Size warnings go to stderr even with --quiet (the summary repeats them).
+    for (std::size_t i = 0; i < generated.statistics.meshes.size(); ++i) {
+      const std::string& warning = generated.statistics.meshes[i].size_warning;
+      if (!warning.empty())
+        std::cerr << "scree-gencase: warning: "
+                  << scree::gencase::describe_location(description.meshes[i].location) << warning
+                  << "\n";
+    }
     // Only now, with everything built and checked, is anything written.
     scree::io::write_case_directory(output_directory, generated.data);
     const auto written = std::chrono::steady_clock::now();

@@ -10,7 +10,8 @@ add_library(scree_io STATIC
   io/atomic_file.cpp
   io/frame.cpp
   io/case_parameters.cpp
-  io/case_directory.cpp)
+  io/case_directory.cpp
+  io/body_table.cpp)
 target_include_directories(scree_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(scree_io PUBLIC ZLIB::ZLIB)
 

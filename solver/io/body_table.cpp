@@ -40,9 +40,15 @@ void visit_body_record(Record& body, Visitor&& visit) {
   visit("mesh.translate", body.translate);
 }
 
-void format_value(std::ostream& out, const std::string& value) { out << value; }
-void format_value(std::ostream& out, int value) { out << value; }
-void format_value(std::ostream& out, std::uint64_t value) { out << value; }
+void format_value(std::ostream& out, const std::string& value) {
+  out << value;
+}
+void format_value(std::ostream& out, int value) {
+  out << value;
+}
+void format_value(std::ostream& out, std::uint64_t value) {
+  out << value;
+}
 void format_value(std::ostream& out, double value) {
   out << std::setprecision(std::numeric_limits<double>::max_digits10) << value;
 }
@@ -139,8 +145,7 @@ void parse_body_section(const std::map<std::string, Entry>& entries, int section
   if (body.fill != "solid" && body.fill != "shell")
     fail_at(source, entries.at("fill").line, "fill must be solid or shell");
   if (body.particle_count > body.solid_point_count) {
-    fail_at(source, entries.at("particle_count").line,
-            "particle_count exceeds solid_point_count");
+    fail_at(source, entries.at("particle_count").line, "particle_count exceeds solid_point_count");
   }
 }
 
@@ -213,8 +218,9 @@ BodyTable parse_body_table(const std::string& text, const std::string& source) {
     }
   }
   if (format != kBodyTableFormat)
-    fail_at(source, 0, "format " + std::to_string(format) + " is not the format this build reads (" +
-                           std::to_string(kBodyTableFormat) + ")");
+    fail_at(source, 0,
+            "format " + std::to_string(format) + " is not the format this build reads (" +
+                std::to_string(kBodyTableFormat) + ")");
   if (body_count != sections.size()) {
     fail_at(source, header.count("body_count") ? header.at("body_count").line : 0,
             "body_count = " + std::to_string(body_count) + " but " +

@@ -38,9 +38,9 @@
 namespace scree::io {
 
 struct BodyMassProperties {
-  double volume = 0.0;                     // m^3
-  double mass = 0.0;                       // kg
-  std::array<double, 3> centre = {0, 0, 0};  // centre of mass, m
+  double volume = 0.0;                                          // m^3
+  double mass = 0.0;                                            // kg
+  std::array<double, 3> centre = {0, 0, 0};                     // centre of mass, m
   std::array<double, 9> inertia = {0, 0, 0, 0, 0, 0, 0, 0, 0};  // about the centre, row-major
 };
 

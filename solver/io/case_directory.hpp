@@ -9,7 +9,6 @@
 #include <string>
 
 #include "solver/io/body_table.hpp"
-
 #include "solver/io/case_parameters.hpp"
 #include "solver/io/frame.hpp"
 
