@@ -8,6 +8,7 @@ add_library(scree_postproc_core STATIC
   particle_filter.cpp
   pvd_collection.cpp
   vtk_particles.cpp
+  vtk_xml_output.cpp
   vtk_conversion.cpp
   vtk_command.cpp
   particle_grid.cpp

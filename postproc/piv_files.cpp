@@ -1,7 +1,5 @@
 #include "postproc/piv_files.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkImageData.h>
@@ -18,6 +16,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "postproc/vtk_xml_output.hpp"
 #include "solver/io/atomic_file.hpp"
 
 namespace scree::postproc {
@@ -79,36 +78,9 @@ void write_piv_vti(const std::string& path, const PivField& field, VtkCompressio
   time_value->InsertNextValue(field.time);
   image->GetFieldData()->AddArray(time_value);
 
-  const std::string temporary_path = path + ".tmp";
   auto writer = vtkSmartPointer<vtkXMLImageDataWriter>::New();
-  writer->SetFileName(temporary_path.c_str());
   writer->SetInputData(image);
-  writer->SetDataModeToAppended();
-  writer->EncodeAppendedDataOff();
-  switch (compression) {
-    case VtkCompression::none:
-      writer->SetCompressorTypeToNone();
-      break;
-    case VtkCompression::zlib:
-      writer->SetCompressorTypeToZLib();
-      break;
-    case VtkCompression::lz4:
-      writer->SetCompressorTypeToLZ4();
-      break;
-  }
-  if (writer->Write() != 1 || writer->GetErrorCode() != 0) {
-    std::remove(temporary_path.c_str());
-    throw std::runtime_error("cannot write '" + path + "' (VTK image writer failed)");
-  }
-  const int descriptor = ::open(temporary_path.c_str(), O_RDONLY);
-  if (descriptor >= 0) {
-    ::fsync(descriptor);
-    ::close(descriptor);
-  }
-  if (std::rename(temporary_path.c_str(), path.c_str()) != 0) {
-    std::remove(temporary_path.c_str());
-    throw std::runtime_error("cannot rename '" + temporary_path + "' to '" + path + "'");
-  }
+  write_vtk_xml_atomically(writer, path, compression);
 }
 
 void write_openpiv_text(const std::string& path, const PivField& field) {

@@ -1,7 +1,5 @@
 #include "postproc/vtk_particles.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
@@ -17,6 +15,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "postproc/vtk_xml_output.hpp"
 #include "solver/physics/particle_kind.hpp"
 
 namespace scree::postproc {
@@ -134,39 +133,9 @@ vtkSmartPointer<vtkPolyData> make_particle_poly_data(const ParticleView& particl
 
 void write_poly_data_atomically(const std::string& path, vtkPolyData* poly_data,
                                 VtkCompression compression) {
-  const std::string temporary_path = path + ".tmp";
   auto writer = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
-  writer->SetFileName(temporary_path.c_str());
   writer->SetInputData(poly_data);
-  writer->SetDataModeToAppended();
-  writer->EncodeAppendedDataOff();  // raw binary, no base64
-  writer->SetHeaderTypeToUInt64();  // arrays above 4 GiB
-  switch (compression) {
-    case VtkCompression::none:
-      writer->SetCompressorTypeToNone();
-      break;
-    case VtkCompression::zlib:
-      writer->SetCompressorTypeToZLib();
-      break;
-    case VtkCompression::lz4:
-      writer->SetCompressorTypeToLZ4();
-      break;
-  }
-  if (writer->Write() != 1 || writer->GetErrorCode() != 0) {
-    std::remove(temporary_path.c_str());
-    throw std::runtime_error("cannot write '" + path +
-                             "' (VTK writer failed: check free disk space and permissions)");
-  }
-  // Flush to disk before the rename, so that a crash never leaves a torn .vtp.
-  const int descriptor = ::open(temporary_path.c_str(), O_RDONLY);
-  if (descriptor >= 0) {
-    ::fsync(descriptor);
-    ::close(descriptor);
-  }
-  if (std::rename(temporary_path.c_str(), path.c_str()) != 0) {
-    std::remove(temporary_path.c_str());
-    throw std::runtime_error("cannot rename '" + temporary_path + "' to '" + path + "'");
-  }
+  write_vtk_xml_atomically(writer, path, compression);
 }
 
 }  // namespace scree::postproc
