@@ -10,6 +10,7 @@
 #include <string>
 
 #include "solver/backend/solver_settings.hpp"
+#include "solver/particles/particle_state.hpp"
 #include "solver/physics/host_device.hpp"
 #include "solver/physics/particle_kind.hpp"
 #include "solver/physics/vector3.hpp"
@@ -74,6 +75,22 @@ SCREE_HOSTDEVICE SCREE_FORCEINLINE ParticleStatus check_particle(const ParticleL
   if (density < limits.density_min || density > limits.density_max)
     return ParticleStatus::density_out_of_range;
   return ParticleStatus::ok;
+}
+
+// The record of a particle removed with `status` (left_domain or density_out_of_range).
+inline LostParticle make_lost_particle(std::uint32_t id, const Vector3d& position,
+                                       const Vector3f& velocity, float density, double time,
+                                       std::uint32_t status) {
+  LostParticle lost;
+  lost.id = id;
+  lost.position = position;
+  lost.velocity = velocity;
+  lost.density = density;
+  lost.time = time;
+  lost.reason = status == static_cast<std::uint32_t>(ParticleStatus::left_domain)
+                    ? LostParticle::Reason::left_domain
+                    : LostParticle::Reason::density_out_of_range;
+  return lost;
 }
 
 inline std::string describe_non_finite(const Vector3d& position, const Vector3f& velocity,

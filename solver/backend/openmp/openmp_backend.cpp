@@ -237,16 +237,9 @@ class OpenmpBackend final : public Backend {
     if (flagged == 0) return;
     for (std::int64_t i = 0; i < n; ++i) {
       if (!drop_[i]) continue;
-      LostParticle lost;
-      lost.id = state_.id[i];
-      lost.position = state_.position[i];
-      lost.velocity = state_.velocity[i];
-      lost.density = state_.density[i];
-      lost.time = time;
-      lost.reason = drop_[i] == static_cast<std::uint8_t>(ParticleStatus::left_domain)
-                        ? LostParticle::Reason::left_domain
-                        : LostParticle::Reason::density_out_of_range;
-      report.lost.push_back(lost);
+      report.lost.push_back(make_lost_particle(state_.id[i], state_.position[i],
+                                               state_.velocity[i], state_.density[i], time,
+                                               drop_[i]));
     }
   }
 
