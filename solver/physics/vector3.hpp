@@ -77,17 +77,5 @@ SCREE_HOSTDEVICE SCREE_FORCEINLINE Vector3f to_float(const Vector3d& a) {
 SCREE_HOSTDEVICE SCREE_FORCEINLINE Vector3d to_double(const Vector3f& a) {
   return {a.x, a.y, a.z};
 }
-// Identities, so that code generic over the position precision (fluid_rates.hpp) compiles for
-// float and double positions alike.
-SCREE_HOSTDEVICE SCREE_FORCEINLINE Vector3f to_float(const Vector3f& a) {
-  return a;
-}
-SCREE_HOSTDEVICE SCREE_FORCEINLINE Vector3d to_double(const Vector3d& a) {
-  return a;
-}
-template <class T, class U>
-SCREE_HOSTDEVICE SCREE_FORCEINLINE Vector3<T> vector_cast(const Vector3<U>& a) {
-  return {static_cast<T>(a.x), static_cast<T>(a.y), static_cast<T>(a.z)};
-}
 
 }  // namespace scree

@@ -8,9 +8,8 @@
 //   5. the step's counters read back; lost particles and NaN reported as the CPU backend does.
 // Memory per particle (symplectic): two state buffers of double3 position + float4 velocity/
 // density (80 B; the second one is the sort target, the rates buffer and the half step in turn),
-// the candidate float4 (float position + kind, 16 B), the id (4 B), four 32-bit sort arrays
-// (16 B; two of them are the kind/id sort targets), one status byte: 117 B, plus 16 B for
-// Verlet's previous velocity/density.
+// kind and id (8 B), four 32-bit sort arrays (16 B; two of them are the kind/id sort targets),
+// one status byte: 105 B, plus 16 B for Verlet's previous velocity/density.
 #include <cuda_runtime.h>
 
 #include <algorithm>
@@ -42,8 +41,8 @@ using cuda::DeviceBuffer;
 constexpr std::size_t kStateBytes = sizeof(Vector3d) + sizeof(float4);
 
 std::size_t per_particle_bytes(const SolverSettings& settings) {
-  std::size_t bytes = 2 * kStateBytes + sizeof(float4) + sizeof(std::uint32_t) +
-                      4 * sizeof(std::uint32_t) + sizeof(std::uint8_t);
+  std::size_t bytes = 2 * kStateBytes + 2 * sizeof(std::uint32_t) + 4 * sizeof(std::uint32_t) +
+                      sizeof(std::uint8_t);
   if (settings.step_algorithm == StepAlgorithm::verlet) bytes += sizeof(float4);
   return bytes;
 }
@@ -113,9 +112,7 @@ class CudaBackend final : public Backend {
     }
     upload(position_.data(), state.position.data(), count);
     upload(velocity_density_.data(), packed.data(), count);
-    for (std::size_t i = 0; i < count; ++i)
-      packed[i] = cuda::make_candidate(state.position[i], state.kind[i]);
-    upload(candidates_.data(), packed.data(), count);
+    upload(kind_.data(), state.kind.data(), count);
     upload(id_.data(), state.id.data(), count);
     if (verlet()) {
       const bool has_previous = !state.previous_velocity.empty();
@@ -136,13 +133,12 @@ class CudaBackend final : public Backend {
     std::vector<float4> packed(count);
     download(state.position.data(), position_.data(), count);
     download(packed.data(), velocity_density_.data(), count);
+    download(state.kind.data(), kind_.data(), count);
     download(state.id.data(), id_.data(), count);
     for (std::size_t i = 0; i < count; ++i) {
       state.velocity[i] = {packed[i].x, packed[i].y, packed[i].z};
       state.density[i] = packed[i].w;
     }
-    download(packed.data(), candidates_.data(), count);
-    for (std::size_t i = 0; i < count; ++i) state.kind[i] = cuda::candidate_kind(packed[i]);
     if (verlet()) {
       download(packed.data(), previous_.data(), count);
       for (std::size_t i = 0; i < count; ++i) {
@@ -198,7 +194,7 @@ class CudaBackend final : public Backend {
       other_position_.allocate(count, &allocated_bytes_);
       velocity_density_.allocate(count, &allocated_bytes_);
       other_velocity_density_.allocate(count, &allocated_bytes_);
-      candidates_.allocate(count, &allocated_bytes_);
+      kind_.allocate(count, &allocated_bytes_);
       id_.allocate(count, &allocated_bytes_);
       for (auto& scratch : scratch_) scratch.allocate(count, &allocated_bytes_);
       flags_.allocate(count, &allocated_bytes_);
@@ -222,9 +218,9 @@ class CudaBackend final : public Backend {
 
   void release_all() {
     for (auto* buffer : {&position_, &other_position_}) buffer->release();
-    for (auto* buffer : {&velocity_density_, &other_velocity_density_, &previous_, &candidates_})
+    for (auto* buffer : {&velocity_density_, &other_velocity_density_, &previous_})
       buffer->release();
-    for (auto* buffer : {&id_, &cell_begin_, &listed_count_}) buffer->release();
+    for (auto* buffer : {&kind_, &id_, &cell_begin_, &listed_count_}) buffer->release();
     for (auto& scratch : scratch_) scratch.release();
     flags_.release();
     sort_scratch_.release();
@@ -264,19 +260,15 @@ class CudaBackend final : public Backend {
     const int order_index = order == scratch_[2].data() ? 2 : 3;
     if (kept > 0) {
       cuda::reorder_kernel<<<cuda::block_count(kept), cuda::kBlockSize>>>(
-          order, kept, position_.data(), velocity_density_.data(), candidates_.data(), id_.data(),
+          order, kept, position_.data(), velocity_density_.data(), kind_.data(), id_.data(),
           other_position_.data(), other_velocity_density_.data(), scratch_[0].data(),
           scratch_[1].data());
       SCREE_CUDA_CHECK_LAUNCH("reorder_kernel");
     }
     position_.swap(other_position_);
     velocity_density_.swap(other_velocity_density_);
+    kind_.swap(scratch_[0]);
     id_.swap(scratch_[1]);
-    if (kept > 0) {
-      cuda::candidates_kernel<<<cuda::block_count(kept), cuda::kBlockSize>>>(
-          position_.data(), scratch_[0].data(), kept, candidates_.data());
-      SCREE_CUDA_CHECK_LAUNCH("candidates_kernel");
-    }
     if (verlet() && kept > 0) {
       cuda::reorder_float4_kernel<<<cuda::block_count(kept), cuda::kBlockSize>>>(
           scratch_[order_index].data(), kept, previous_.data(), other_velocity_density_.data());
@@ -288,8 +280,10 @@ class CudaBackend final : public Backend {
     timer_.mark("reorder");
   }
 
-  cuda::DeviceParticleView view(const DeviceBuffer<float4>& velocity_density) const {
-    return {candidates_.data(), velocity_density.data(), settings_.model.equation_of_state};
+  cuda::DeviceParticleView view(const DeviceBuffer<Vector3d>& positions,
+                                const DeviceBuffer<float4>& velocity_density) const {
+    return {positions.data(), velocity_density.data(), kind_.data(),
+            settings_.model.equation_of_state};
   }
 
   template <class Kernel>
@@ -305,9 +299,9 @@ class CudaBackend final : public Backend {
     const CellNeighbourWalker walker{settings_.grid, cell_begin_.data()};
     const unsigned int blocks = cuda::block_count(count_);
     // Rates of the start state into the second state buffer (free until the predictor).
-    cuda::rates_kernel<<<blocks, cuda::kBlockSize>>>(view(velocity_density_), walker, model, kernel,
-                                                     count_, other_velocity_density_.data(),
-                                                     counters_.data());
+    cuda::rates_kernel<<<blocks, cuda::kBlockSize>>>(
+        view(position_, velocity_density_), walker, model, kernel, count_,
+        other_velocity_density_.data(), counters_.data());
     SCREE_CUDA_CHECK_LAUNCH("rates_kernel");
     cuda::StepCounters maxima{};
     download(&maxima, counters_.data(), 1);
@@ -317,20 +311,20 @@ class CudaBackend final : public Backend {
     const float rho0 = model.equation_of_state.reference_density;
     if (!verlet()) {
       cuda::symplectic_predictor_kernel<<<blocks, cuda::kBlockSize>>>(
-          position_.data(), velocity_density_.data(), count_, dt, rho0, candidates_.data(),
-          other_velocity_density_.data());
+          position_.data(), velocity_density_.data(), kind_.data(), count_, dt, rho0,
+          other_position_.data(), other_velocity_density_.data());
       SCREE_CUDA_CHECK_LAUNCH("symplectic_predictor_kernel");
       timer_.mark("predictor");
       cuda::corrector_kernel<<<blocks, cuda::kBlockSize>>>(
-          view(other_velocity_density_), walker, model, kernel, count_, dt, limits_,
-          position_.data(), velocity_density_.data(), flags_.data(), counters_.data());
+          view(other_position_, other_velocity_density_), walker, model, kernel, count_, dt,
+          limits_, position_.data(), velocity_density_.data(), flags_.data(), counters_.data());
       SCREE_CUDA_CHECK_LAUNCH("corrector_kernel");
       timer_.mark("rates+corrector");
     } else {
       const bool decoupling =
           (step_index + 1) % static_cast<std::uint64_t>(settings_.verlet_steps) == 0;
       cuda::verlet_kernel<<<blocks, cuda::kBlockSize>>>(
-          other_velocity_density_.data(), candidates_.data(), count_, dt, decoupling, rho0, limits_,
+          other_velocity_density_.data(), kind_.data(), count_, dt, decoupling, rho0, limits_,
           position_.data(), velocity_density_.data(), previous_.data(), flags_.data(),
           counters_.data());
       SCREE_CUDA_CHECK_LAUNCH("verlet_kernel");
@@ -411,8 +405,7 @@ class CudaBackend final : public Backend {
   std::size_t allocated_bytes_ = 0;
   DeviceBuffer<Vector3d> position_, other_position_;
   DeviceBuffer<float4> velocity_density_, other_velocity_density_, previous_;
-  DeviceBuffer<float4> candidates_;  // float position + kind bits: the neighbour loop's data
-  DeviceBuffer<std::uint32_t> id_;
+  DeviceBuffer<std::uint32_t> kind_, id_;
   DeviceBuffer<std::uint32_t> scratch_[4];  // sort keys (0, 1) and values (2, 3)
   DeviceBuffer<std::uint8_t> flags_;
   DeviceBuffer<std::uint32_t> cell_begin_;

@@ -1,20 +1,15 @@
 // The particle view and small device-side helpers of the CUDA backend.
 //
-// DeviceParticleView is the `View` of compute_fluid_rates (solver/physics/sph/fluid_rates.hpp).
-// The neighbour loop tests ~1000 candidates for ~270 neighbours per particle and pass, so the
-// bytes per candidate set the speed: one float4 per particle holds the position in float and the
-// kind's bits, so a candidate costs one 16-byte load (the double position and a separate kind
-// array cost 28); velocity and density are one more float4, loaded only for real neighbours.
-// The authoritative positions stay in double (the integrators' state); the float copy is made
-// at each sort and by the predictor. Pressure is computed from the density with the very
-// equation of state the CPU backend evaluates into its pressure array
-// (TaitEquationOfState::pressure): no pressure array, 4 bytes per particle saved.
+// DeviceParticleView is the `View` of compute_fluid_rates (solver/physics/sph/fluid_rates.hpp):
+// positions in double (as on the CPU, so both backends test the same distances), velocity and
+// density packed in one float4 (one 16-byte load per neighbour), and the pressure computed from
+// the density with the very equation of state the CPU backend evaluates into its pressure array
+// (TaitEquationOfState::pressure), which saves 4 bytes per particle and one load per neighbour.
 #pragma once
 
 #include <cuda_runtime.h>
 
 #include <cstdint>
-#include <cstring>
 
 #include "solver/integrators/symplectic.hpp"
 #include "solver/physics/eos/tait.hpp"
@@ -23,14 +18,12 @@
 namespace scree::cuda {
 
 struct DeviceParticleView {
-  const float4* __restrict__ candidates;  // (x, y, z, kind bits)
+  const Vector3d* __restrict__ positions;
   const float4* __restrict__ velocity_density;
+  const std::uint32_t* __restrict__ kinds;
   TaitEquationOfState equation_of_state;
 
-  __device__ __forceinline__ Vector3f position(std::uint32_t i) const {
-    const float4 packed = candidates[i];
-    return {packed.x, packed.y, packed.z};
-  }
+  __device__ __forceinline__ Vector3d position(std::uint32_t i) const { return positions[i]; }
   __device__ __forceinline__ Vector3f velocity(std::uint32_t i) const {
     const float4 packed = velocity_density[i];
     return {packed.x, packed.y, packed.z};
@@ -39,26 +32,8 @@ struct DeviceParticleView {
   __device__ __forceinline__ float pressure(std::uint32_t i) const {
     return equation_of_state.pressure(velocity_density[i].w);
   }
-  __device__ __forceinline__ std::uint32_t kind(std::uint32_t i) const {
-    return __float_as_uint(candidates[i].w);
-  }
+  __device__ __forceinline__ std::uint32_t kind(std::uint32_t i) const { return kinds[i]; }
 };
-
-__host__ __device__ __forceinline__ float4 make_candidate(const Vector3d& position,
-                                                          std::uint32_t kind) {
-  float4 packed;
-  packed.x = static_cast<float>(position.x);
-  packed.y = static_cast<float>(position.y);
-  packed.z = static_cast<float>(position.z);
-  std::memcpy(&packed.w, &kind, sizeof(kind));
-  return packed;
-}
-
-__host__ __device__ __forceinline__ std::uint32_t candidate_kind(const float4& packed) {
-  std::uint32_t kind;
-  std::memcpy(&kind, &packed.w, sizeof(kind));
-  return kind;
-}
 
 __device__ __forceinline__ ParticleSnapshot load_snapshot(const Vector3d* positions,
                                                           const float4* velocity_density,

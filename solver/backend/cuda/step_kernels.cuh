@@ -59,12 +59,11 @@ __global__ void cell_range_ends_kernel(const std::uint32_t* __restrict__ sorted_
   }
 }
 
-// Gathers the particles into cell order: target[j] = source[order[j]]; the kinds (from the
-// candidate array, which other threads still read) go to a scratch array.
+// Gathers the particles into cell order: target[j] = source[order[j]].
 __global__ void reorder_kernel(
     const std::uint32_t* __restrict__ order, std::uint32_t kept,
     const Vector3d* __restrict__ positions, const float4* __restrict__ velocity_density,
-    const float4* __restrict__ candidates, const std::uint32_t* __restrict__ ids,
+    const std::uint32_t* __restrict__ kinds, const std::uint32_t* __restrict__ ids,
     Vector3d* __restrict__ sorted_positions, float4* __restrict__ sorted_velocity_density,
     std::uint32_t* __restrict__ sorted_kinds, std::uint32_t* __restrict__ sorted_ids) {
   const std::uint32_t j = blockIdx.x * blockDim.x + threadIdx.x;
@@ -72,17 +71,8 @@ __global__ void reorder_kernel(
   const std::uint32_t source = order[j];
   sorted_positions[j] = positions[source];
   sorted_velocity_density[j] = velocity_density[source];
-  sorted_kinds[j] = candidate_kind(candidates[source]);
+  sorted_kinds[j] = kinds[source];
   sorted_ids[j] = ids[source];
-}
-
-// The candidate array of the sorted particles: float position and kind.
-__global__ void candidates_kernel(const Vector3d* __restrict__ positions,
-                                  const std::uint32_t* __restrict__ kinds, std::uint32_t count,
-                                  float4* __restrict__ candidates) {
-  const std::uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
-  if (i >= count) return;
-  candidates[i] = make_candidate(positions[i], kinds[i]);
 }
 
 __global__ void reorder_float4_kernel(const std::uint32_t* __restrict__ order, std::uint32_t kept,
@@ -141,24 +131,20 @@ __global__ void __launch_bounds__(kBlockSize)
 }
 
 // Symplectic predictor: half[i] from start[i] and the rates, which `half_velocity_density` holds
-// on entry (the half-step buffer doubles as the rates buffer: 16 bytes per particle saved). The
-// half-step position is needed only for the half-step interaction pass, so only its float copy
-// in the candidate array is written.
+// on entry (the half-step buffer doubles as the rates buffer: 16 bytes per particle saved).
 __global__ void symplectic_predictor_kernel(const Vector3d* __restrict__ positions,
                                             const float4* __restrict__ velocity_density,
+                                            const std::uint32_t* __restrict__ kinds,
                                             std::uint32_t count, double dt, float reference_density,
-                                            float4* __restrict__ candidates,
+                                            Vector3d* __restrict__ half_positions,
                                             float4* __restrict__ half_velocity_density) {
   const std::uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i >= count) return;
   const float4 rate = half_velocity_density[i];
-  const std::uint32_t kind = candidate_kind(candidates[i]);
   const ParticleSnapshot half =
       symplectic_predictor(load_snapshot(positions, velocity_density, i), {rate.x, rate.y, rate.z},
-                           rate.w, dt, is_fluid(kind), reference_density);
-  candidates[i] = make_candidate(half.position, kind);
-  half_velocity_density[i] =
-      make_float4(half.velocity.x, half.velocity.y, half.velocity.z, half.density);
+                           rate.w, dt, is_fluid(kinds[i]), reference_density);
+  store_snapshot(half_positions, half_velocity_density, i, half);
 }
 
 // Records the outcome of check_particle: a flag for removal at the next sort, or the lowest index
@@ -199,9 +185,9 @@ __global__ void __launch_bounds__(kBlockSize)
 
 // Verlet update and particle checks; `rates` from rates_kernel, `previous` holds (v, rho)^{n-1}
 // and receives (v, rho)^n.
-__global__ void verlet_kernel(const float4* __restrict__ rates,
-                              const float4* __restrict__ candidates, std::uint32_t count, double dt,
-                              bool decoupling, float reference_density, ParticleLimits limits,
+__global__ void verlet_kernel(const float4* __restrict__ rates, const std::uint32_t* kinds,
+                              std::uint32_t count, double dt, bool decoupling,
+                              float reference_density, ParticleLimits limits,
                               Vector3d* __restrict__ positions,
                               float4* __restrict__ velocity_density, float4* __restrict__ previous,
                               std::uint8_t* __restrict__ flags, StepCounters* counters) {
@@ -210,7 +196,7 @@ __global__ void verlet_kernel(const float4* __restrict__ rates,
   const ParticleSnapshot current = load_snapshot(positions, velocity_density, i);
   const float4 before = previous[i];
   const float4 rate = rates[i];
-  const std::uint32_t kind = candidate_kind(candidates[i]);
+  const std::uint32_t kind = kinds[i];
   ParticleSnapshot next =
       verlet_update(current, {before.x, before.y, before.z}, before.w, {rate.x, rate.y, rate.z},
                     rate.w, dt, decoupling, is_fluid(kind), reference_density);

@@ -30,15 +30,13 @@ struct ParticleRates {
   float maximum_viscous_rate;    // max_b |h v_ab . r_ab / (r^2 + eta^2)|, for the CFL constraint
 };
 
-// View: position(i) -> Vector3d (or Vector3f: a View may keep float positions, then pair
-// distances are taken in float), velocity(i) -> Vector3f, density(i), pressure(i), kind(i).
+// View: position(i) -> Vector3d, velocity(i) -> Vector3f, density(i), pressure(i), kind(i).
 // Walker: for_each_segment(position, visit(begin, end, shift)).
 template <class Kernel, class View, class Walker>
 SCREE_HOSTDEVICE ParticleRates compute_fluid_rates(std::uint32_t a, const View& particles,
                                                    const Walker& walker, const FluidModel& model,
                                                    const Kernel& kernel) {
-  const auto position_a = particles.position(a);
-  using PositionScalar = decltype(position_a.x);
+  const Vector3d position_a = particles.position(a);
   const Vector3f velocity_a = particles.velocity(a);
   const float density_a = particles.density(a);
   const float pressure_a = particles.pressure(a);
@@ -52,10 +50,9 @@ SCREE_HOSTDEVICE ParticleRates compute_fluid_rates(std::uint32_t a, const View& 
   float diffusion_rate = 0.0f;
   float maximum_viscous_rate = 0.0f;
 
-  walker.for_each_segment(to_double(position_a), [&](std::uint32_t begin, std::uint32_t end,
-                                                     const Vector3d& shift) {
-    const Vector3<PositionScalar> shifted_position_a =
-        position_a - vector_cast<PositionScalar>(shift);
+  walker.for_each_segment(position_a, [&](std::uint32_t begin, std::uint32_t end,
+                                          const Vector3d& shift) {
+    const Vector3d shifted_position_a = position_a - shift;
     for (std::uint32_t b = begin; b < end; ++b) {
       const std::uint32_t kind_b = particles.kind(b);
       const bool fluid_b = is_fluid(kind_b);
