@@ -91,7 +91,7 @@ void print_case_summary(std::ostream& out, const CaseDescription& description,
         << s.particles_per_mesh[i]
         << (mesh.role == ShapeRole::void_region ? " fluid points removed" : " particles") << "; "
         << summary.triangles << " triangles, volume " << summary.volume << " m3, "
-        << summary.interior_count << " lattice points inside (level-set volume within "
+        << summary.interior_count << " lattice points inside (leak guard: level-set volume off by "
         << 100.0 * summary.level_set_relative_error << " %); repairs: " << summary.repairs << "\n";
     if (!summary.size_warning.empty()) out << "      warning: " << summary.size_warning << "\n";
   }

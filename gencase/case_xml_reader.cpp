@@ -259,6 +259,11 @@ MeshDescription read_mesh(const XMLElement& element, const CaseDescription& desc
   XmlAttributes attributes(element, description.source_file);
   MeshDescription mesh;
   mesh.location = attributes.location();
+#if !defined(SCREE_GENCASE_HAVE_GEOMETRY)
+  attributes.fail(
+      "mesh support requires the geometry library; this scree-gencase was built without it "
+      "(configure with -DSCREE_WITH_GEOMETRY=ON) or use <box> elements");
+#endif
   if (description.parameters.dimensions != 3) {
     attributes.fail(
         "meshes need a 3D case (dimensions=\"3\"); a 2D case (x-z plane) takes <box> shapes "

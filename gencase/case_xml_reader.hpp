@@ -8,7 +8,8 @@
 //                cflnumber="0.2"/>            optional; also speedsound, coefh, hswl
 //     <geometry dp="..." domain_min="x y z" domain_max="x y z">
 //       <box role="fluid|boundary|void" min="x y z" max="x y z" .../>
-//       <mesh .../>                           extension point, see case_builder.cpp
+//       <mesh role="boundary|fluid|body|void" file="..." units="m|cm|mm" .../>  see
+//                                             mesh_shapes.hpp and gencase/README.md
 //     </geometry>
 //     <periodic x="false" y="false" z="false"/>   optional
 //     <execution TimeMax="..." TimeOut="..." .../>

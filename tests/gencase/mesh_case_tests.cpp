@@ -8,7 +8,10 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <sstream>
+#include <utility>
 
+#include "gencase/case_summary.hpp"
 #include "gencase_test_support.hpp"
 #include "geometry/mesh_export.hpp"
 #include "geometry/primitive_meshes.hpp"
@@ -267,6 +270,42 @@ TEST_CASE("a body's particle mass properties match the mesh within 1 % at D/dp =
       CHECK((p - centre).norm() > radius - 4.0 * dp - 0.002 * radius);
     }
   }
+}
+
+TEST_CASE("mesh repairs and implausible sizes are reported", "[gencase][mesh]") {
+  const std::string fluid = R"(<box role="fluid" min="0.3 0.3 0.3" max="0.7 0.7 0.7"/>)";
+  scree::geometry::Mesh damaged = cube(0.0, 1.0);
+  for (int i = 0; i < 4; ++i) std::swap(damaged.triangles[i][1], damaged.triangles[i][2]);
+  damaged.triangles.push_back(damaged.triangles[5]);  // a duplicated face
+  const std::string file = write_mesh("damaged_cube.stl", damaged);
+  const CaseDescription description = parse_case_xml(
+      make_case_xml(
+          parts_3d({mesh_element("role=\"boundary\" file=\"" + file + "\" units=\"m\""), fluid})),
+      "repaired.xml");
+  const GeneratedCase repaired = build_case(description);
+  REQUIRE(repaired.statistics.meshes.size() == 1);
+  const std::string& repairs = repaired.statistics.meshes[0].repairs;
+  INFO(repairs);
+  CHECK(repairs.find("faces flipped") != std::string::npos);
+  CHECK(repairs.find("duplicate faces removed") != std::string::npos);
+  CHECK(repaired.statistics.meshes[0].triangles == 12);
+  const GeneratedCase box =
+      generate(parts_3d({R"(<box role="boundary" min="0 0 0" max="1 1 1"/>)", fluid}));
+  check_same_particles(box, repaired);
+  std::ostringstream summary;
+  print_case_summary(summary, description, repaired);
+  CHECK(summary.str().find("repairs: " + repairs) != std::string::npos);
+
+  // A body 3.5 particles across: built, with a warning naming the mesh and its units.
+  const std::string pebble = write_mesh("pebble.stl", cube(1.5, 1.85));
+  const GeneratedCase small = generate(
+      parts_3d({fluid, mesh_element("role=\"body\" file=\"" + pebble +
+                                    "\" units=\"m\" material=\"granite\" density=\"2650\"")}));
+  const std::string& warning = small.statistics.meshes[0].size_warning;
+  CHECK(warning.find("pebble.stl") != std::string::npos);
+  CHECK(warning.find("units m") != std::string::npos);
+  CHECK(warning.find("check the units") != std::string::npos);
+  CHECK(small.data.bodies->bodies[0].particle_count == 4 * 4 * 4);
 }
 
 TEST_CASE("bodies may not overlap walls or each other", "[gencase][mesh][body][errors]") {
