@@ -238,11 +238,10 @@ RunResult run_simulation(const RunOptions& options, std::ostream& log) {
     lost_log.flush();
     ++summary.frames_written;
   };
-  if (!options.restart) write_frame_now(state);
-
   stop_signal.store(0);
   auto previous_interrupt = std::signal(SIGINT, request_stop);
   auto previous_terminate = std::signal(SIGTERM, request_stop);
+  if (!options.restart) write_frame_now(state);
 
   RunResult result;
   result.status = "finished";

@@ -42,7 +42,13 @@ int run_and_signal(const std::string& case_directory, const fs::path& output, in
           "--quiet", restart ? "--restart" : "--quiet", static_cast<char*>(nullptr));
     _exit(127);
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  // The handlers are installed before the first frame is written: wait for a frame, then a bit.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (!fs::exists(output / "frames" / "frame_000000.bin") &&
+         std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
   kill(child, signal_number);
   int status = 0;
   waitpid(child, &status, 0);
