@@ -171,6 +171,18 @@ class LostParticleLog {
 
 RunResult run_simulation(const RunOptions& options, std::ostream& log) {
   const auto wall_start = Clock::now();
+  // From here on SIGINT/SIGTERM end the run at the next step with a final frame.
+  stop_signal.store(0);
+  auto previous_interrupt = std::signal(SIGINT, request_stop);
+  auto previous_terminate = std::signal(SIGTERM, request_stop);
+  struct RestoreSignals {
+    void (*interrupt)(int);
+    void (*terminate)(int);
+    ~RestoreSignals() {
+      std::signal(SIGINT, interrupt);
+      std::signal(SIGTERM, terminate);
+    }
+  } restore_signals{previous_interrupt, previous_terminate};
   if (options.threads > 0) omp_set_num_threads(options.threads);
 
   const io::CaseData case_data = io::read_case_directory(options.case_directory);
@@ -238,9 +250,6 @@ RunResult run_simulation(const RunOptions& options, std::ostream& log) {
     lost_log.flush();
     ++summary.frames_written;
   };
-  stop_signal.store(0);
-  auto previous_interrupt = std::signal(SIGINT, request_stop);
-  auto previous_terminate = std::signal(SIGTERM, request_stop);
   if (!options.restart) write_frame_now(state);
 
   RunResult result;
@@ -363,8 +372,6 @@ RunResult run_simulation(const RunOptions& options, std::ostream& log) {
     write_frame_now(state);
   }
   lost_log.flush();
-  std::signal(SIGINT, previous_interrupt);
-  std::signal(SIGTERM, previous_terminate);
 
   backend->store(state);
   summary.status = result.status;
