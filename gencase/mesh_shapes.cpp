@@ -87,42 +87,31 @@ std::uint64_t key_step(int axis) {
   return std::uint64_t{1} << (axis * kLatticeKeyBits);
 }
 
-// The points outside `solid` within `layers` lattice steps along every axis of a point of
-// `solid` (a dilation by a cube of side 2 layers + 1, minus the solid). Only the solid's
-// surface points (a 6-neighbour outside) are dilated: a point within the cube of any solid point
-// is within the cube of a surface point, since the axis-aligned path from the solid point to it
-// leaves the solid at a surface point inside that cube. The cube is separable: dilate along x,
-// then y, then z. Keys stay packable: every index is at least layers steps inside the range.
-std::vector<std::uint64_t> cube_dilation_outside(const std::vector<std::uint64_t>& solid,
-                                                 int layers) {
-  const auto inside = [&](std::uint64_t key) {
-    return std::binary_search(solid.begin(), solid.end(), key);
-  };
-  std::vector<std::uint64_t> front;
-  for (const std::uint64_t key : solid) {
-    for (int axis = 0; axis < 3; ++axis) {
-      if (!inside(key + key_step(axis)) || !inside(key - key_step(axis))) {
-        front.push_back(key);
-        break;
-      }
-    }
-  }
+// The points within `layers` lattice steps along every axis of a point of `points` (a dilation
+// by a cube of side 2 layers + 1; separable: along x, then y, then z). The caller keeps every
+// index at least `layers` steps inside the packable range.
+std::vector<std::uint64_t> cube_dilation(std::vector<std::uint64_t> points, int layers) {
   for (int axis = 0; axis < 3; ++axis) {
     std::vector<std::uint64_t> grown;
-    grown.reserve(front.size() * (2 * layers + 1));
-    for (const std::uint64_t key : front) {
+    grown.reserve(points.size() * (2 * layers + 1));
+    for (const std::uint64_t key : points) {
       for (int step = -layers; step <= layers; ++step)
         grown.push_back(key + static_cast<std::uint64_t>(step) * key_step(axis));
     }
     std::sort(grown.begin(), grown.end());
     grown.erase(std::unique(grown.begin(), grown.end()), grown.end());
-    front.swap(grown);
+    points.swap(grown);
   }
-  std::vector<std::uint64_t> outside;
-  outside.reserve(front.size());
-  for (const std::uint64_t key : front)
-    if (!inside(key)) outside.push_back(key);
-  return outside;
+  return points;
+}
+
+// `a` minus `b`, both sorted.
+std::vector<std::uint64_t> difference(const std::vector<std::uint64_t>& a,
+                                      const std::vector<std::uint64_t>& b) {
+  std::vector<std::uint64_t> result;
+  result.reserve(a.size());
+  std::set_difference(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(result));
+  return result;
 }
 
 std::vector<std::uint64_t> merged(const std::vector<std::uint64_t>& a,
@@ -159,36 +148,49 @@ MeshShape build(const MeshDescription& description, const io::CaseParameters& pa
       geometry::size_warning(geometry::bounding_box(mesh), parameters.dp, name, description.units);
 
   const geometry::Lattice lattice{parameters.dp, Eigen::Vector3d::Zero()};
-  geometry::VoxelizeOptions solid_options;
-  solid_options.mode = geometry::FillMode::solid;
-  const geometry::VoxelizeResult solid =
-      geometry::voxelize_mesh(mesh, lattice, solid_options, name);
-  shape.summary.volume = solid.mesh_volume;
-  shape.summary.level_set_relative_error = solid.level_set_relative_error;
-  shape.summary.interior_count = solid.interior_count;
-  const bool walls_outside =
-      description.role == ShapeRole::boundary && description.side == BoxSide::outside;
-  const std::vector<std::uint64_t> solid_keys =
-      sorted_keys(solid.indices, description, walls_outside ? description.layers : 0);
-
-  const auto shell_keys = [&](geometry::FillMode mode, int layers) {
+  // Each voxelization runs the leak guard; the first one fills the summary.
+  bool summarised = false;
+  const auto voxelize = [&](geometry::FillMode mode, int layers) {
     geometry::VoxelizeOptions options;
     options.mode = mode;
     options.layers = layers;
-    return sorted_keys(geometry::voxelize_mesh(mesh, lattice, options, name).indices, description);
+    geometry::VoxelizeResult result = geometry::voxelize_mesh(mesh, lattice, options, name);
+    if (!summarised) {
+      shape.summary.volume = result.mesh_volume;
+      shape.summary.level_set_relative_error = result.level_set_relative_error;
+      shape.summary.interior_count = result.interior_count;
+      summarised = true;
+    }
+    return result;
   };
-  const bool whole_solid =
-      description.role == ShapeRole::fluid || description.role == ShapeRole::void_region ||
-      (description.role == ShapeRole::boundary && description.side == BoxSide::inside &&
-       description.all_layers) ||
-      (description.role == ShapeRole::body && description.fill == BodyFill::solid);
-  if (whole_solid) {
-    shape.keys = solid_keys;
-  } else if (walls_outside) {
-    shape.keys = merged(shell_keys(geometry::FillMode::outer_shell, description.layers),
-                        cube_dilation_outside(solid_keys, description.layers));
+  const int layers = description.layers;
+  geometry::VoxelizeResult solid;  // bodies: every point inside, for the mass properties
+  if (description.role == ShapeRole::boundary && description.side == BoxSide::outside) {
+    // Walls outside, from the narrow band only (a tank's interior is never voxelized): the
+    // outer shell, plus the cube dilation of the inside points within dp of the surface minus
+    // every inside point. The dilation of those points is the dilation of the whole solid
+    // outside it: the axis-aligned path from an inside point to an outside point within its
+    // cube leaves the solid at a point with a 6-neighbour outside, hence within dp of the
+    // surface and within the cube. A dilated point inside the solid lies less than
+    // (1 + layers sqrt(3)) dp below the surface, so the inner shell of that depth removes them.
+    const int depth = static_cast<int>(std::ceil(1.0 + layers * std::sqrt(3.0)));
+    const std::vector<std::uint64_t> inside =
+        sorted_keys(voxelize(geometry::FillMode::inner_shell, depth).indices, description);
+    const std::vector<std::uint64_t> front =
+        sorted_keys(voxelize(geometry::FillMode::inner_shell, 1).indices, description, layers);
+    shape.keys =
+        merged(sorted_keys(voxelize(geometry::FillMode::outer_shell, layers).indices, description),
+               difference(cube_dilation(front, layers), inside));
+  } else if (description.role == ShapeRole::boundary && !description.all_layers) {
+    shape.keys =
+        sorted_keys(voxelize(geometry::FillMode::inner_shell, layers).indices, description);
   } else {
-    shape.keys = shell_keys(geometry::FillMode::inner_shell, description.layers);
+    solid = voxelize(geometry::FillMode::solid, 0);
+    shape.keys = sorted_keys(solid.indices, description);
+    if (description.role == ShapeRole::body && description.fill == BodyFill::shell) {
+      shape.keys =
+          sorted_keys(voxelize(geometry::FillMode::inner_shell, layers).indices, description);
+    }
   }
 
   if (description.role == ShapeRole::body) {
@@ -199,7 +201,7 @@ MeshShape build(const MeshDescription& description, const io::CaseParameters& pa
     body.density = description.density;
     body.fill = description.fill == BodyFill::shell ? "shell" : "solid";
     body.layers = description.fill == BodyFill::shell ? description.layers : 0;
-    body.solid_point_count = solid_keys.size();
+    body.solid_point_count = solid.indices.size();
     body.particles = to_record(
         geometry::lattice_mass_properties(solid.positions, parameters.dp, description.density));
     body.mesh = to_record(geometry::mesh_mass_properties(mesh, description.density));

@@ -10,7 +10,8 @@
 //                             the surface (full thickness along the normal of any face) together
 //                             with every outside point within `layers` lattice steps along each
 //                             axis of an inside point (so corners are filled as a box's are; an
-//                             axis-aligned box mesh gives exactly the particles of the box)
+//                             axis-aligned box mesh gives exactly the particles of the box);
+//                             built from the narrow band only, never the interior of a tank
 //   body:                     every point inside (fill="solid") or the `layers` layers below the
 //                             surface (fill="shell"); the mass properties are of the full solid
 //

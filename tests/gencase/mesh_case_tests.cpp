@@ -4,6 +4,7 @@
 #if defined(SCREE_GENCASE_HAVE_GEOMETRY)
 
 #include <Eigen/Core>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -125,6 +126,45 @@ TEST_CASE("a cube mesh boundary gives the particles of the equivalent box", "[ge
                   fluid}));
     check_same_particles(long_box, scaled);
   }
+}
+
+TEST_CASE("walls outside a sphere: full thickness along the normal, nothing inside",
+          "[gencase][mesh]") {
+  const Eigen::Vector3d centre(1.02, 0.97, 1.01);
+  const double radius = 0.6, dp = 0.1;
+  const std::string sphere =
+      write_mesh("tank_sphere.stl", scree::geometry::make_icosphere(radius, 4, centre));
+  const GeneratedCase generated = generate(
+      parts_3d({mesh_element("role=\"boundary\" file=\"" + sphere + "\" units=\"m\" layers=\"2\""),
+                R"(<box role="fluid" min="0.8 0.8 0.8" max="1.2 1.2 1.2"/>)"}));
+  const auto positions = positions_of(generated);
+  const auto kinds = kinds_of(generated);
+  std::set<std::array<long, 3>> walls;
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    if (scree::particle_type(kinds[i]) != scree::ParticleType::boundary) continue;
+    const Eigen::Vector3d p(positions[i][0], positions[i][1], positions[i][2]);
+    const double distance = (p - centre).norm();
+    // The icosphere's faces lie within 0.2 % of the radius inside the sphere.
+    CHECK(distance > 0.997 * radius);                             // outside the surface
+    CHECK(distance < radius + 2.0 * std::sqrt(3.0) * dp + 1e-9);  // within the cube layers
+    walls.insert({std::lround(positions[i][0] / dp - 0.5), std::lround(positions[i][1] / dp - 0.5),
+                  std::lround(positions[i][2] / dp - 0.5)});
+  }
+  // Every lattice point between the surface and 2 dp beyond it is a wall particle.
+  std::size_t expected = 0;
+  for (long x = 0; x < 25; ++x) {
+    for (long y = 0; y < 25; ++y) {
+      for (long z = 0; z < 25; ++z) {
+        const Eigen::Vector3d p((x + 0.5) * dp, (y + 0.5) * dp, (z + 0.5) * dp);
+        const double distance = (p - centre).norm();
+        if (distance <= radius + 1e-3 || distance >= radius + 2.0 * dp - 1e-3) continue;
+        ++expected;
+        CHECK(walls.count({x, y, z}) == 1);
+      }
+    }
+  }
+  CHECK(expected > 500);
+  CHECK(walls.size() > expected);  // plus the cube layers' corners
 }
 
 TEST_CASE("mesh units: a file in millimetres with units=\"mm\" is read in metres",
