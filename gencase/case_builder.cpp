@@ -19,6 +19,9 @@ namespace scree::gencase {
 
 namespace {
 
+// particle_kind.hpp: the upper 24 bits of a kind hold the body index.
+constexpr std::uint32_t kMaximumBodyCount = std::uint32_t{1} << 24;
+
 // Meshes need the geometry library (import, repair, voxelization); without it they are an
 // error that says so, never silently ignored.
 std::vector<MeshShape> build_mesh_shapes(const CaseDescription& description,
@@ -30,7 +33,10 @@ std::vector<MeshShape> build_mesh_shapes(const CaseDescription& description,
 #if defined(SCREE_GENCASE_HAVE_GEOMETRY)
     shapes.push_back(build_mesh_shape(mesh, parameters, body_count));
     shapes.back().mesh_index = i;
-    if (mesh.role == ShapeRole::body) ++body_count;
+    if (mesh.role == ShapeRole::body && ++body_count > kMaximumBodyCount) {
+      throw GencaseError(mesh.location, "more than " + std::to_string(kMaximumBodyCount) +
+                                            " bodies; the particle kind holds a 24-bit body index");
+    }
 #else
     (void)parameters;
     (void)body_count;
@@ -214,7 +220,29 @@ GeneratedCase build_case(const CaseDescription& description) {
   if (!std::is_sorted(boundary_keys.begin(), boundary_keys.end()))
     std::sort(boundary_keys.begin(), boundary_keys.end());
 
-  // Body particles: a body never overlaps a wall or another body.
+  // Body particles: a body never overlaps another body (all body points sorted together: a
+  // repeated key is an overlap, reported at the later body in the file) or a wall.
+  {
+    std::vector<std::pair<std::uint64_t, std::size_t>> body_points;
+    for (std::size_t b = 0; b < body_meshes.size(); ++b)
+      for (const std::uint64_t key : body_meshes[b].keys) body_points.emplace_back(key, b);
+    std::sort(body_points.begin(), body_points.end());
+    for (std::size_t i = 1; i < body_points.size(); ++i) {
+      if (body_points[i].first != body_points[i - 1].first) continue;
+      const MeshDescription& earlier =
+          description.meshes[body_meshes[body_points[i - 1].second].mesh_index];
+      const MeshDescription& later =
+          description.meshes[body_meshes[body_points[i].second].mesh_index];
+      throw GencaseError(later.location,
+                         "body '" + later.name + "' (" + later.file + ") overlaps " +
+                             describe_shape(earlier.location, "body",
+                                            " ('" + earlier.name + "', " + earlier.file + ")") +
+                             " at the lattice point " +
+                             describe_point(unpack_lattice_key(body_points[i].first), p.dp) +
+                             "; a body may not overlap walls or other bodies: move or shrink "
+                             "one of them");
+    }
+  }
   io::BodyTable bodies;
   std::uint64_t body_total = 0;
   for (std::size_t b = 0; b < body_meshes.size(); ++b) {
@@ -232,12 +260,6 @@ GeneratedCase build_case(const CaseDescription& description) {
         if (!boundary_meshes[i].contains_key(key)) continue;
         const MeshDescription& wall = description.meshes[boundary_meshes[i].mesh_index];
         other = describe_shape(wall.location, "boundary", " (" + wall.file + ")");
-      }
-      for (std::size_t i = 0; other.empty() && i < b; ++i) {
-        if (!body_meshes[i].contains_key(key)) continue;
-        const MeshDescription& earlier = description.meshes[body_meshes[i].mesh_index];
-        other = describe_shape(earlier.location, "body",
-                               " ('" + earlier.name + "', " + earlier.file + ")");
       }
       if (!other.empty()) {
         throw GencaseError(mesh.location,
