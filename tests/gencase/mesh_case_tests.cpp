@@ -128,6 +128,35 @@ TEST_CASE("a cube mesh boundary gives the particles of the equivalent box", "[ge
   }
 }
 
+TEST_CASE("mesh placement: scale, then rotation about x, then y, then z, then translation",
+          "[gencase][mesh]") {
+  // A centred box 0.8 x 0.6 x 0.4, as an obstacle (every point inside), against boxes.
+  const std::string brick = write_mesh(
+      "brick.stl",
+      scree::geometry::make_box(Eigen::Vector3d(-0.4, -0.3, -0.2), Eigen::Vector3d(0.4, 0.3, 0.2)));
+  const std::string water = R"(<box role="fluid" min="2 2 2" max="2.5 2.5 2.5"/>)";
+  const auto obstacle = [&](const std::string& placement) {
+    return generate(parts_3d({water, mesh_element("role=\"boundary\" file=\"" + brick +
+                                                  "\" units=\"m\" side=\"inside\" "
+                                                  "layers=\"all\" " +
+                                                  placement)}));
+  };
+  const auto box = [&](const std::string& min, const std::string& max) {
+    return generate(parts_3d({water, "<box role=\"boundary\" min=\"" + min + "\" max=\"" + max +
+                                         "\" side=\"inside\" layers=\"all\"/>"}));
+  };
+  // x by 90: extents (0.8, 0.4, 0.6); then z by 90: (0.4, 0.8, 0.6). (z first, then x, would
+  // give (0.6, 0.4, 0.8).)
+  check_same_particles(obstacle(R"(rotate_deg="90 0 90" translate="1 1 1")"),
+                       box("0.8 0.6 0.7", "1.2 1.4 1.3"));
+  // Scale before rotation: (0.8, 1.2, 0.4), then z by 90: (1.2, 0.8, 0.4).
+  check_same_particles(obstacle(R"(scale="1 2 1" rotate_deg="0 0 90" translate="1 1 1")"),
+                       box("0.4 0.6 0.8", "1.6 1.4 1.2"));
+  // y by 90 turns x into -z: (0.4, 0.6, 0.8).
+  check_same_particles(obstacle(R"(rotate_deg="0 90 0" translate="1 1 1")"),
+                       box("0.8 0.7 0.6", "1.2 1.3 1.4"));
+}
+
 TEST_CASE("walls outside a sphere: full thickness along the normal, nothing inside",
           "[gencase][mesh]") {
   const Eigen::Vector3d centre(1.02, 0.97, 1.01);
