@@ -127,8 +127,11 @@ class OpenmpBackend final : public Backend {
     const CellNeighbourWalker walker{settings_.grid, cell_begin_.data()};
     double maximum_force = 0.0;
     double maximum_viscous_rate = 0.0;
+    // Dynamic chunks: cost per particle varies (a dry wall particle is far cheaper than a fluid
+    // one), and cell-sorted order clusters them; each particle is summed by one thread, so the
+    // results do not depend on the schedule.
     auto run = [&](const auto& kernel) {
-#pragma omp parallel for schedule(static) reduction(max : maximum_force, maximum_viscous_rate)
+#pragma omp parallel for schedule(dynamic, 256) reduction(max : maximum_force, maximum_viscous_rate)
       for (std::int64_t i = 0; i < n; ++i) {
         const ParticleRates rates =
             compute_fluid_rates(static_cast<std::uint32_t>(i), view, walker, model, kernel);
