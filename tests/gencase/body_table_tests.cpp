@@ -15,6 +15,13 @@
 #include "solver/io/body_table.hpp"
 #include "solver/io/case_directory.hpp"
 
+#if defined(SCREE_GENCASE_HAVE_GEOMETRY)
+#include <Eigen/Core>
+
+#include "geometry/mesh_export.hpp"
+#include "geometry/primitive_meshes.hpp"
+#endif
+
 using namespace scree::gencase;
 namespace fs = std::filesystem;
 
@@ -218,6 +225,37 @@ TEST_CASE("cases/obstacle_body runs 10 steps: scree-gencase then scree-solver",
   const std::string run_json = scree::io::read_whole_file((run_folder / "run.json").string());
   INFO(run_json);
   CHECK(run_json.find("\"steps\": 10") != std::string::npos);
+  fs::remove_all(scratch);
+}
+
+TEST_CASE("scree-gencase --quiet still prints a mesh's size warning on stderr",
+          "[gencase][cli][bodies]") {
+  const fs::path scratch = fresh_scratch("size_warning");
+  // A 35 mm pebble is 3.5 particles of dp = 0.01 across: too small to resolve well.
+  const std::string rock = (scratch / "pebble.stl").string();
+  scree::geometry::write_stl_ascii(
+      rock, scree::geometry::make_box(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(35, 35, 35)));
+  testing::CaseXmlParts parts;
+  parts.case_attributes = R"(name="warning" dimensions="3")";
+  parts.geometry_attributes = R"(dp="0.01" domain_min="-0.1 -0.1 -0.1" domain_max="0.5 0.5 0.5")";
+  parts.shapes = {R"(<box role="fluid" min="0.2 0.2 0.2" max="0.3 0.3 0.3"/>)",
+                  "<mesh role=\"body\" file=\"" + rock +
+                      "\" units=\"mm\" material=\"pine\" density=\"800\" "
+                      "translate=\"0.05 0.05 0.05\"/>"};
+  const fs::path xml = scratch / "warning.xml";
+  std::ofstream(xml) << testing::make_case_xml(parts);
+  const fs::path log = scratch / "stderr.log";
+  const std::string command = std::string("\"") + SCREE_GENCASE_EXECUTABLE + "\" \"" +
+                              xml.string() + "\" \"" + (scratch / "case").string() +
+                              "\" --quiet 2> \"" + log.string() + "\"";
+  const int status = std::system(command.c_str());
+  const std::string errors = scree::io::read_whole_file(log.string());
+  INFO(errors);
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 0);
+  CHECK(errors.find("scree-gencase: warning: " + xml.string() + ":5: <mesh>: mesh '" + rock +
+                    "'") != std::string::npos);
+  CHECK(errors.find("check the units") != std::string::npos);
   fs::remove_all(scratch);
 }
 
