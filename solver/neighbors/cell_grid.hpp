@@ -18,13 +18,13 @@ struct CellCoordinates {
 };
 
 struct CellGrid {
-  Vector3d origin;             // domain minimum
-  Vector3d cell_size;          // per axis; periodic axes: period / count exactly
+  Vector3d origin;     // domain minimum
+  Vector3d cell_size;  // per axis; periodic axes: period / count exactly
   Vector3d inverse_cell_size;
-  int counts[3];               // cells per axis
-  int search_range[3];         // cells searched on each side, per axis (0 on a 2D case's y)
+  int counts[3];        // cells per axis
+  int search_range[3];  // cells searched on each side, per axis (0 on a 2D case's y)
   bool periodic[3];
-  Vector3d period;             // domain extent on each axis
+  Vector3d period;  // domain extent on each axis
 
   SCREE_HOSTDEVICE std::uint32_t cell_count() const {
     return static_cast<std::uint32_t>(counts[0]) * static_cast<std::uint32_t>(counts[1]) *
@@ -72,6 +72,29 @@ struct CellGrid {
     return true;
   }
 };
+
+// Whether any cell around `position` (the cells the walk below visits) has its flag set; used to
+// skip wall particles with no fluid within reach, whose rates are exactly zero.
+SCREE_HOSTDEVICE SCREE_FORCEINLINE bool any_flagged_cell_around(const CellGrid& grid,
+                                                                const Vector3d& position,
+                                                                const std::uint8_t* cell_flags) {
+  const CellCoordinates centre = grid.cell_of(position);
+  for (int dz = -grid.search_range[2]; dz <= grid.search_range[2]; ++dz) {
+    int cell_z = centre.z + dz;
+    double shift;
+    if (!grid.wrap(2, cell_z, shift)) continue;
+    for (int dy = -grid.search_range[1]; dy <= grid.search_range[1]; ++dy) {
+      int cell_y = centre.y + dy;
+      if (!grid.wrap(1, cell_y, shift)) continue;
+      for (int dx = -grid.search_range[0]; dx <= grid.search_range[0]; ++dx) {
+        int cell_x = centre.x + dx;
+        if (!grid.wrap(0, cell_x, shift)) continue;
+        if (cell_flags[grid.linear_index(cell_x, cell_y, cell_z)]) return true;
+      }
+    }
+  }
+  return false;
+}
 
 // Walks the contiguous particle runs of the cells around a particle. `cell_begin` has
 // cell_count()+1 entries: the particles of cell c are [cell_begin[c], cell_begin[c+1]).

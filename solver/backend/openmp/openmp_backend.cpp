@@ -109,6 +109,11 @@ class OpenmpBackend final : public Backend {
     apply_permutation(state_.previous_velocity, permutation_, kept, scratch_vector3f_);
     apply_permutation(state_.previous_density, permutation_, kept, scratch_float_);
     drop_.assign(kept, 0);
+    // Cells holding fluid, for skipping dry wall particles.
+    cell_has_fluid_.assign(cell_count, 0);
+    for (std::size_t j = 0; j < kept; ++j) {
+      if (is_fluid(state_.kind[j])) cell_has_fluid_[cell_of_particle_[permutation_[j]]] = 1;
+    }
   }
 
   // Pressure from the equation of state, then the interaction pass; returns the dt constraints.
@@ -133,6 +138,14 @@ class OpenmpBackend final : public Backend {
     auto run = [&](const auto& kernel) {
 #pragma omp parallel for schedule(dynamic, 256) reduction(max : maximum_force, maximum_viscous_rate)
       for (std::int64_t i = 0; i < n; ++i) {
+        // A wall particle with no fluid in the cells around it has zero rates (walls see only
+        // fluid): skip the walk.
+        if (!is_fluid(state_.kind[i]) &&
+            !any_flagged_cell_around(settings_.grid, state_.position[i], cell_has_fluid_.data())) {
+          acceleration_[i] = {0.0f, 0.0f, 0.0f};
+          density_rate_[i] = 0.0f;
+          continue;
+        }
         const ParticleRates rates =
             compute_fluid_rates(static_cast<std::uint32_t>(i), view, walker, model, kernel);
         acceleration_[i] = rates.acceleration;
@@ -194,7 +207,8 @@ class OpenmpBackend final : public Backend {
     const std::int64_t n = static_cast<std::int64_t>(state_.size());
     const double dt = choose_time_step(compute_rates(model), time, report);
     const float rho0 = model.equation_of_state.reference_density;
-    const bool decoupling = (step_index + 1) % static_cast<std::uint64_t>(settings_.verlet_steps) == 0;
+    const bool decoupling =
+        (step_index + 1) % static_cast<std::uint64_t>(settings_.verlet_steps) == 0;
 #pragma omp parallel for schedule(static)
     for (std::int64_t i = 0; i < n; ++i) {
       const ParticleSnapshot current{state_.position[i], state_.velocity[i], state_.density[i]};
@@ -218,9 +232,8 @@ class OpenmpBackend final : public Backend {
     const ParticleLimits limits = make_particle_limits(settings_);
 #pragma omp parallel for schedule(static) reduction(+ : flagged) reduction(min : first_non_finite)
     for (std::int64_t i = 0; i < n; ++i) {
-      const ParticleStatus status =
-          check_particle(limits, state_.kind[i], state_.position[i], state_.velocity[i],
-                         state_.density[i]);
+      const ParticleStatus status = check_particle(limits, state_.kind[i], state_.position[i],
+                                                   state_.velocity[i], state_.density[i]);
       if (status == ParticleStatus::non_finite) {
         if (i < first_non_finite) first_non_finite = i;
       } else if (status != ParticleStatus::ok) {
@@ -233,22 +246,22 @@ class OpenmpBackend final : public Backend {
       report.non_finite = true;
       report.non_finite_id = state_.id[i];
       report.non_finite_position = state_.position[i];
-      report.non_finite_what = describe_non_finite(state_.position[i], state_.velocity[i],
-                                                   state_.density[i]);
+      report.non_finite_what =
+          describe_non_finite(state_.position[i], state_.velocity[i], state_.density[i]);
       return;
     }
     if (flagged == 0) return;
     for (std::int64_t i = 0; i < n; ++i) {
       if (!drop_[i]) continue;
-      report.lost.push_back(make_lost_particle(state_.id[i], state_.position[i],
-                                               state_.velocity[i], state_.density[i], time,
-                                               drop_[i]));
+      report.lost.push_back(make_lost_particle(state_.id[i], state_.position[i], state_.velocity[i],
+                                               state_.density[i], time, drop_[i]));
     }
   }
 
   SolverSettings settings_;
   ParticleState state_;
   std::vector<std::uint8_t> drop_;
+  std::vector<std::uint8_t> cell_has_fluid_;
   std::vector<float> pressure_;
   std::vector<Vector3f> acceleration_;
   std::vector<float> density_rate_;
