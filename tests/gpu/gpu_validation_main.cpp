@@ -31,16 +31,21 @@ const char* validation_gencase_command() {
   return command.c_str();
 }
 
+// SCREE_VALIDATION_BACKEND=cpu runs the same harness on the CPU backend, for comparison.
+std::string validation_backend() {
+  return from_environment("SCREE_VALIDATION_BACKEND", "gpu");
+}
+
 const char* validation_solver_command() {
   static const std::string command =
-      from_environment("SCREE_SOLVER", SCREE_BUILD_SOLVER) + " --backend gpu";
+      from_environment("SCREE_SOLVER", SCREE_BUILD_SOLVER) + " --backend " + validation_backend();
   return command.c_str();
 }
 
 }  // namespace scree::gpu_testing
 
 int main(int argc, char** argv) {
-  if (scree::cuda_device_count() == 0) {
+  if (scree::gpu_testing::validation_backend() == "gpu" && scree::cuda_device_count() == 0) {
     std::cout << "GPU validation (dambreak2d, hydrostatic2d): skipped: no GPU "
                  "(cuda_device_count() == 0)"
               << std::endl;

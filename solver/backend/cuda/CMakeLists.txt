@@ -9,3 +9,10 @@ set_target_properties(scree_cuda_backend PROPERTIES CUDA_SEPARABLE_COMPILATION O
                                                     POSITION_INDEPENDENT_CODE ON)
 target_compile_options(scree_cuda_backend PRIVATE
   $<$<COMPILE_LANGUAGE:CUDA>:--expt-relaxed-constexpr -lineinfo -Xptxas=-warn-spills>)
+
+# SCREE_CUDA_FMAD=OFF: no fused multiply-add contraction (--fmad=false), as the CPU backend
+# builds with -ffp-contract=off; GPU and CPU arithmetic then round alike.
+option(SCREE_CUDA_FMAD "Let nvcc contract multiply-adds in the CUDA backend" ON)
+if(NOT SCREE_CUDA_FMAD)
+  target_compile_options(scree_cuda_backend PRIVATE $<$<COMPILE_LANGUAGE:CUDA>:--fmad=false>)
+endif()
