@@ -1,6 +1,7 @@
 # gencase/: the case XML to case directory tool.
 #   scree_gencase_core  case XML -> CaseDescription -> CaseData (testable, no I/O but reading XML)
-#   scree-gencase       the command line (writes the case directory, dispatches `check`)
+#   scree-gencase       the command line (writes the case directory, dispatches `check`
+#                       and `rock`)
 
 find_package(PkgConfig QUIET)
 if(PkgConfig_FOUND)
@@ -34,7 +35,7 @@ if(TARGET scree_geometry)
   # PUBLIC: the executable and the tests see it too.
   target_compile_definitions(scree_gencase_core PUBLIC SCREE_GENCASE_HAVE_GEOMETRY=1)
   target_link_libraries(scree_gencase_core PUBLIC scree_geometry)
-  target_sources(scree_gencase_core PRIVATE mesh_shapes.cpp)
+  target_sources(scree_gencase_core PRIVATE mesh_shapes.cpp rock_command.cpp)
   message(STATUS "Scree: gencase with geometry (meshes, check)")
 else()
   message(STATUS "Scree: gencase without geometry (boxes only; `check` unavailable)")

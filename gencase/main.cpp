@@ -2,6 +2,7 @@
 //
 //   scree-gencase CASE.xml OUTPUT_CASE_DIR [--dp VALUE] [--quiet]
 //   scree-gencase check MESHFILE [--units mm|cm|m]
+//   scree-gencase rock OUTPUT.stl --seed N [--size D] [--elongation E] [--flatness F] ...
 //
 // Exit codes: 0 success, 1 a bad case or a failed write, 2 a bad command line.
 #include <chrono>
@@ -19,6 +20,7 @@
 #include "solver/io/case_directory.hpp"
 
 #if defined(SCREE_GENCASE_HAVE_GEOMETRY)
+#include "gencase/rock_command.hpp"
 #include "geometry/check_report.hpp"
 #endif
 
@@ -36,6 +38,9 @@ void print_usage(std::ostream& out) {
          "      --quiet      prints nothing but errors\n"
          "  scree-gencase check MESHFILE [--units mm|cm|m]\n"
          "      reports on a mesh (watertight, orientation, volume, ...)\n";
+#if defined(SCREE_GENCASE_HAVE_GEOMETRY)
+  scree::gencase::print_rock_usage(out);
+#endif
 }
 
 int run_check(const std::vector<std::string>& arguments) {
@@ -155,5 +160,15 @@ int main(int argc, char** argv) {
     return arguments.empty() ? kExitUsage : 0;
   }
   if (arguments[0] == "check") return run_check({arguments.begin() + 1, arguments.end()});
+  if (arguments[0] == "rock") {
+#if defined(SCREE_GENCASE_HAVE_GEOMETRY)
+    return scree::gencase::run_rock_command({arguments.begin() + 1, arguments.end()}, std::cout,
+                                            std::cerr);
+#else
+    std::cerr << "scree-gencase rock: this scree-gencase was built without geometry support "
+                 "(configure with -DSCREE_WITH_GEOMETRY=ON)\n";
+    return kExitFailure;
+#endif
+  }
   return run_generate(arguments);
 }

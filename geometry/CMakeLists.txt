@@ -15,6 +15,7 @@ find_package(OpenVDB REQUIRED)
 add_library(scree_geometry STATIC
   placement.cpp
   primitive_meshes.cpp
+  procedural_rock.cpp
   mesh_import.cpp
   mesh_export.cpp
   mesh_repair.cpp

@@ -1,7 +1,7 @@
 # gencase unit tests: lattice and box counts, parameter resolution, the shipped cases, malformed
 # inputs, and the scree-gencase command line end to end; meshes (cube against box, units, void,
 # body mass properties, overlaps, bad meshes), the body table, and cases/obstacle_body built and
-# run 10 steps through scree-solver.
+# run 10 steps through scree-solver; `scree-gencase rock`.
 scree_add_test(NAME gencase_tests LABELS unit
   SOURCES
     box_shape_tests.cpp
@@ -11,6 +11,7 @@ scree_add_test(NAME gencase_tests LABELS unit
     command_line_tests.cpp
     mesh_case_tests.cpp
     body_table_tests.cpp
+    rock_command_tests.cpp
   LIBRARIES scree_gencase_core)
 target_compile_definitions(gencase_tests PRIVATE
   SCREE_GENCASE_EXECUTABLE="$<TARGET_FILE:scree-gencase>"

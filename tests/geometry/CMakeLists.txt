@@ -10,5 +10,6 @@ if(TARGET scree_geometry)
       test_voxelize.cpp
       test_scans.cpp
       test_check_report.cpp
+      test_procedural_rock.cpp
     LIBRARIES scree_geometry)
 endif()
