@@ -63,9 +63,11 @@ if(NOT SCREE_SOLVER_ONLY)
   if(SCREE_WITH_GEOMETRY AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/geometry/CMakeLists.txt)
     add_subdirectory(geometry)
   endif()
-  add_subdirectory(gencase)
+  # postproc before gencase: gencase writes its case preview with postproc's VTK writer when
+  # the scree_postproc_core target exists.
   if(SCREE_WITH_POSTPROC AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/postproc/CMakeLists.txt)
     add_subdirectory(postproc)
   endif()
+  add_subdirectory(gencase)
 endif()
 add_subdirectory(tests)

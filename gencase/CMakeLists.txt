@@ -40,3 +40,14 @@ if(TARGET scree_geometry)
 else()
   message(STATUS "Scree: gencase without geometry (boxes only; `check` unavailable)")
 endif()
+
+# The case preview (<case>/preview.vtp) only when postproc/ (VTK) is part of the build; the root
+# CMakeLists.txt adds postproc before gencase.
+if(TARGET scree_postproc_core)
+  target_compile_definitions(scree_gencase_core PUBLIC SCREE_GENCASE_HAVE_POSTPROC=1)
+  target_link_libraries(scree_gencase_core PUBLIC scree_postproc_core)
+  target_sources(scree_gencase_core PRIVATE case_preview.cpp)
+  message(STATUS "Scree: gencase with the VTK case preview")
+else()
+  message(STATUS "Scree: gencase without postproc (no preview.vtp)")
+endif()

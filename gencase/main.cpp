@@ -1,6 +1,7 @@
-// scree-gencase: case XML -> case directory (parameters.txt + particles.bin [+ bodies.txt]).
+// scree-gencase: case XML -> case directory (parameters.txt + particles.bin [+ bodies.txt]
+// [+ preview.vtp]).
 //
-//   scree-gencase CASE.xml OUTPUT_CASE_DIR [--dp VALUE] [--quiet]
+//   scree-gencase CASE.xml OUTPUT_CASE_DIR [--dp VALUE] [--no-preview] [--quiet]
 //   scree-gencase check MESHFILE [--units mm|cm|m]
 //   scree-gencase rock OUTPUT.stl --seed N [--size D] [--elongation E] [--flatness F] ...
 //
@@ -8,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <string>
 #include <type_traits>
@@ -18,6 +20,10 @@
 #include "gencase/case_xml_reader.hpp"
 #include "gencase/xml_attributes.hpp"
 #include "solver/io/case_directory.hpp"
+
+#if defined(SCREE_GENCASE_HAVE_POSTPROC)
+#include "gencase/case_preview.hpp"
+#endif
 
 #if defined(SCREE_GENCASE_HAVE_GEOMETRY)
 #include "gencase/rock_command.hpp"
@@ -31,10 +37,11 @@ constexpr int kExitUsage = 2;
 
 void print_usage(std::ostream& out) {
   out << "usage:\n"
-         "  scree-gencase CASE.xml OUTPUT_CASE_DIR [--dp VALUE] [--quiet]\n"
-         "      reads the case XML and writes OUTPUT_CASE_DIR/parameters.txt, particles.bin and,\n"
-         "      when the case has bodies, bodies.txt\n"
+         "  scree-gencase CASE.xml OUTPUT_CASE_DIR [--dp VALUE] [--no-preview] [--quiet]\n"
+         "      reads the case XML and writes OUTPUT_CASE_DIR/parameters.txt, particles.bin,\n"
+         "      bodies.txt when the case has bodies, and preview.vtp (for ParaView)\n"
          "      --dp VALUE   overrides <geometry dp=...> (resolution studies)\n"
+         "      --no-preview does not write preview.vtp\n"
          "      --quiet      prints nothing but errors\n"
          "  scree-gencase check MESHFILE [--units mm|cm|m]\n"
          "      reports on a mesh (watertight, orientation, volume, ...)\n";
@@ -90,10 +97,13 @@ int run_check(const std::vector<std::string>& arguments) {
 int run_generate(const std::vector<std::string>& arguments) {
   std::vector<std::string> positional;
   bool quiet = false;
+  bool preview = true;
   double dp_override = 0.0;
   for (std::size_t i = 0; i < arguments.size(); ++i) {
     if (arguments[i] == "--quiet") {
       quiet = true;
+    } else if (arguments[i] == "--no-preview") {
+      preview = false;
     } else if (arguments[i] == "--dp") {
       char* end = nullptr;
       if (i + 1 < arguments.size()) dp_override = std::strtod(arguments[i + 1].c_str(), &end);
@@ -135,6 +145,23 @@ int run_generate(const std::vector<std::string>& arguments) {
     }
     // Only now, with everything built and checked, is anything written.
     scree::io::write_case_directory(output_directory, generated.data);
+    // The preview, or why there is none; a stale one from an earlier run is removed so that it
+    // cannot be mistaken for this case.
+    std::string preview_note = "not written (--no-preview)";
+    bool preview_written = false;
+#if defined(SCREE_GENCASE_HAVE_POSTPROC)
+    if (preview) {
+      scree::gencase::write_case_preview(output_directory, generated.data);
+      preview_note = scree::gencase::preview_path(output_directory);
+      preview_written = true;
+    }
+#else
+    if (preview) preview_note = "skipped (this scree-gencase was built without postproc/VTK)";
+#endif
+    if (!preview_written) {
+      std::error_code ignored;
+      std::filesystem::remove(std::filesystem::path(output_directory) / "preview.vtp", ignored);
+    }
     const auto written = std::chrono::steady_clock::now();
     const auto seconds = [](auto from, auto to) {
       return std::chrono::duration<double>(to - from).count();
@@ -142,7 +169,8 @@ int run_generate(const std::vector<std::string>& arguments) {
     if (!quiet) {
       scree::gencase::print_case_summary(std::cout, description, generated);
       std::cout << "  written           " << output_directory << " (built in "
-                << seconds(start, built) << " s, written in " << seconds(built, written) << " s)\n";
+                << seconds(start, built) << " s, written in " << seconds(built, written) << " s)\n"
+                << "  preview           " << preview_note << "\n";
     }
   } catch (const std::exception& error) {
     std::cerr << "scree-gencase: " << error.what() << "\n";

@@ -7,6 +7,7 @@
 #include <vtkIdTypeArray.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
+#include <vtkStringArray.h>
 #include <vtkTypeInt32Array.h>
 #include <vtkTypeUInt32Array.h>
 #include <vtkTypeUInt8Array.h>
@@ -14,6 +15,7 @@
 
 #include <cstdio>
 #include <stdexcept>
+#include <string>
 
 #include "postproc/vtk_xml_output.hpp"
 #include "solver/physics/particle_kind.hpp"
@@ -129,6 +131,29 @@ vtkSmartPointer<vtkPolyData> make_particle_poly_data(const ParticleView& particl
   poly_data->GetFieldData()->AddArray(time_value);
   poly_data->GetFieldData()->AddArray(step_value);
   return poly_data;
+}
+
+void add_material_arrays(vtkPolyData* poly_data, const std::vector<std::int32_t>& material_index,
+                         const std::vector<std::string>& material_names) {
+  if (static_cast<vtkIdType>(material_index.size()) != poly_data->GetNumberOfPoints())
+    throw std::invalid_argument("add_material_arrays: " + std::to_string(material_index.size()) +
+                                " material indices for " +
+                                std::to_string(poly_data->GetNumberOfPoints()) + " points");
+  auto material = vtkSmartPointer<vtkTypeInt32Array>::New();
+  material->SetName("material");
+  material->SetNumberOfValues(static_cast<vtkIdType>(material_index.size()));
+  for (std::size_t i = 0; i < material_index.size(); ++i) {
+    const std::int32_t index = material_index[i];
+    if (index < -1 || index >= static_cast<std::int32_t>(material_names.size()))
+      throw std::invalid_argument("add_material_arrays: material index " + std::to_string(index) +
+                                  " with " + std::to_string(material_names.size()) + " names");
+    material->SetValue(static_cast<vtkIdType>(i), index);
+  }
+  poly_data->GetPointData()->AddArray(material);
+  auto names = vtkSmartPointer<vtkStringArray>::New();
+  names->SetName("material_names");
+  for (const std::string& name : material_names) names->InsertNextValue(name);
+  poly_data->GetFieldData()->AddArray(names);
 }
 
 void write_poly_data_atomically(const std::string& path, vtkPolyData* poly_data,

@@ -28,6 +28,13 @@ vtkSmartPointer<vtkPolyData> make_particle_poly_data(const ParticleView& particl
                                                      bool keep_all, double time,
                                                      std::uint64_t step);
 
+// Adds the point array "material" (int32: an index into `material_names`, -1 for particles with
+// no material) and the field-data string array "material_names" (ParaView shows it in the
+// information panel). Throws std::invalid_argument when `material_index` does not have one value
+// per point or an index is out of range.
+void add_material_arrays(vtkPolyData* poly_data, const std::vector<std::int32_t>& material_index,
+                         const std::vector<std::string>& material_names);
+
 // Writes `poly_data` to `path` atomically (to path.tmp, fsync, rename). Throws
 // std::runtime_error naming the file on failure; a previous file at `path` is kept.
 void write_poly_data_atomically(const std::string& path, vtkPolyData* poly_data,

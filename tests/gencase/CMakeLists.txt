@@ -1,7 +1,7 @@
 # gencase unit tests: lattice and box counts, parameter resolution, the shipped cases, malformed
 # inputs, and the scree-gencase command line end to end; meshes (cube against box, units, void,
 # body mass properties, overlaps, bad meshes), the body table, and cases/obstacle_body built and
-# run 10 steps through scree-solver; `scree-gencase rock`.
+# run 10 steps through scree-solver; `scree-gencase rock`; the VTK case preview (with postproc).
 scree_add_test(NAME gencase_tests LABELS unit
   SOURCES
     box_shape_tests.cpp
@@ -12,6 +12,7 @@ scree_add_test(NAME gencase_tests LABELS unit
     mesh_case_tests.cpp
     body_table_tests.cpp
     rock_command_tests.cpp
+    case_preview_tests.cpp
   LIBRARIES scree_gencase_core)
 target_compile_definitions(gencase_tests PRIVATE
   SCREE_GENCASE_EXECUTABLE="$<TARGET_FILE:scree-gencase>"
