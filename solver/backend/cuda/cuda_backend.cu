@@ -385,16 +385,9 @@ class CudaBackend final : public Backend {
     download(ids.data(), scratch_[1].data(), listed);
     download(flags.data(), scratch_[2].data(), listed);
     for (std::uint32_t k = 0; k < listed; ++k) {
-      LostParticle lost;
-      lost.id = ids[k];
-      lost.position = positions[k];
-      lost.velocity = {packed[k].x, packed[k].y, packed[k].z};
-      lost.density = packed[k].w;
-      lost.time = time;
-      lost.reason = flags[k] == static_cast<std::uint32_t>(ParticleStatus::left_domain)
-                        ? LostParticle::Reason::left_domain
-                        : LostParticle::Reason::density_out_of_range;
-      report.lost.push_back(lost);
+      report.lost.push_back(make_lost_particle(ids[k], positions[k],
+                                               {packed[k].x, packed[k].y, packed[k].z}, packed[k].w,
+                                               time, flags[k]));
     }
   }
 
