@@ -31,6 +31,28 @@ struct ParticleState {
   }
 };
 
+// The particles whose flag is zero, in order: a backend's state without the particles it has
+// flagged for removal (they leave at the next sort), so that frames and restarts never hold them.
+inline ParticleState without_flagged(const ParticleState& state,
+                                     const std::vector<std::uint8_t>& flags) {
+  ParticleState kept;
+  const bool with_previous = !state.previous_velocity.empty();
+  kept.resize(0, with_previous);
+  for (std::size_t i = 0; i < state.size(); ++i) {
+    if (flags[i] != 0) continue;
+    kept.id.push_back(state.id[i]);
+    kept.kind.push_back(state.kind[i]);
+    kept.position.push_back(state.position[i]);
+    kept.velocity.push_back(state.velocity[i]);
+    kept.density.push_back(state.density[i]);
+    if (with_previous) {
+      kept.previous_velocity.push_back(state.previous_velocity[i]);
+      kept.previous_density.push_back(state.previous_density[i]);
+    }
+  }
+  return kept;
+}
+
 // A particle removed from the run (left the domain or reached a non-physical density).
 struct LostParticle {
   std::uint32_t id = 0;

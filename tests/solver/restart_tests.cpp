@@ -96,3 +96,40 @@ TEST_CASE("restart skips a damaged last frame", "[restart]") {
   REQUIRE(run(case_directory, folder / "out", 0.02, true).exit_code == 0);
   REQUIRE(last_frame(folder / "out").time >= 0.02 * (1 - 1e-9));
 }
+
+TEST_CASE("restart is exact while particles are being lost", "[restart]") {
+  // A block of fluid falling out of the bottom of its domain: particles leave at many steps,
+  // some of them right before a frame is written.
+  scree::io::CaseParameters parameters = scree::testing::box_parameters(2, 0.1, 0.01, false);
+  parameters.gravity = {0.0, 0.0, -9.81};
+  const scree::ParticleState particles = scree::testing::lattice_fluid(parameters, 0.05, 9);
+  parameters.domain_min = {-0.05, 0.0, 0.02};  // the bottom rows start just inside the floor
+  parameters.domain_max = {0.15, 0.0, 0.12};
+  parameters.max_lost_fraction = 1.0;
+  parameters.time_out = 0.004;
+  const scree::SolverSettings settings = scree::make_solver_settings(parameters);
+  scree::ParticleState inside;
+  std::vector<std::uint8_t> outside(particles.size(), 0);
+  for (std::size_t i = 0; i < particles.size(); ++i)
+    outside[i] = particles.position[i].z < 0.02 ? 1 : 0;
+  inside = scree::without_flagged(particles, outside);
+  scree::io::CaseData data;
+  data.parameters = parameters;
+  data.parameters.fluid_count = inside.size();
+  data.particles = scree::frame_from_state(inside, settings);
+  const fs::path folder = fs::temp_directory_path() / "scree_restart_losing";
+  fs::remove_all(folder);
+  const std::string case_directory = (folder / "case").string();
+  scree::io::write_case_directory(case_directory, data);
+
+  REQUIRE(run(case_directory, folder / "straight", 0.06, false).exit_code == 0);
+  REQUIRE(run(case_directory, folder / "split", 0.0301, false).exit_code == 0);
+  REQUIRE(run(case_directory, folder / "split", 0.06, true).exit_code == 0);
+  const scree::io::Frame straight = last_frame(folder / "straight");
+  const scree::io::Frame split = last_frame(folder / "split");
+  REQUIRE(std::stoi(straight.metadata_value("lost_total")) > 5);  // particles really were lost
+  REQUIRE(straight.particle_count == split.particle_count);
+  REQUIRE(straight.metadata_value("lost_total") == split.metadata_value("lost_total"));
+  REQUIRE(straight.field("position").bytes == split.field("position").bytes);
+  REQUIRE(straight.field("density").bytes == split.field("density").bytes);
+}

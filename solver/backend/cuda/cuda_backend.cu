@@ -146,6 +146,11 @@ class CudaBackend final : public Backend {
         state.previous_density[i] = packed[i].w;
       }
     }
+    // Without the particles flagged by the last step's checks (they leave at the next sort),
+    // as the OpenMP backend stores them.
+    std::vector<std::uint8_t> flags(count);
+    download(flags.data(), flags_.data(), count);
+    state = without_flagged(state, flags);
   }
 
   std::size_t particle_count() const override { return count_; }

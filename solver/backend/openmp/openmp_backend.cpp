@@ -62,7 +62,8 @@ class OpenmpBackend final : public Backend {
     drop_.assign(state_.size(), 0);
   }
 
-  void store(ParticleState& state) const override { state = state_; }
+  // Without the particles flagged by the last step's checks (they leave at the next sort).
+  void store(ParticleState& state) const override { state = without_flagged(state_, drop_); }
   std::size_t particle_count() const override { return state_.size(); }
 
   double bytes_per_particle() const override {
