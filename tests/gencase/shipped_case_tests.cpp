@@ -49,7 +49,7 @@ TEST_CASE("cases/hydrostatic2d: 0.6 m tank, 0.3 m of water at hydrostatic densit
   CHECK(p.fluid_height == Approx(0.3));
   CHECK(p.speed_of_sound == Approx(10 * std::sqrt(9.81 * 0.3)));
   CHECK(p.gravity_ramp_time == Approx(0.5));
-  CHECK(p.time_max == Approx(8));
+  CHECK(p.time_max == Approx(12));
   CHECK(p.hdp == Approx(1.5));
   CHECK(p.density_diffusion == "none");
   CHECK(p.viscosity == Approx(0.05));
