@@ -31,7 +31,9 @@ using Clock = std::chrono::steady_clock;
 
 // Set by SIGINT/SIGTERM; the loop finishes the step, writes a final frame and stops.
 std::atomic<int> stop_signal{0};
-extern "C" void request_stop(int signal_number) { stop_signal.store(signal_number); }
+extern "C" void request_stop(int signal_number) {
+  stop_signal.store(signal_number);
+}
 
 std::string format_duration(double seconds) {
   if (!std::isfinite(seconds) || seconds < 0) return "--:--:--";
@@ -92,8 +94,8 @@ RunCounters get_counters(const io::Frame& frame) {
   c.fluid_initial = static_cast<std::uint64_t>(number("fluid_initial"));
   c.particles_initial = static_cast<std::uint64_t>(number("particles_initial"));
   c.dt_sum = number("dt_sum");
-  c.dt_min = frame.metadata.count("dt_min") ? number("dt_min")
-                                            : std::numeric_limits<double>::infinity();
+  c.dt_min =
+      frame.metadata.count("dt_min") ? number("dt_min") : std::numeric_limits<double>::infinity();
   c.dt_max = number("dt_max");
   c.steps_at_dt_min = static_cast<std::uint64_t>(number("steps_at_dt_min"));
   c.consecutive_dt_min = static_cast<std::uint64_t>(number("consecutive_dt_min"));
@@ -154,8 +156,7 @@ class LostParticleLog {
           << (p.reason == LostParticle::Reason::left_domain ? "left_domain"
                                                             : "density_out_of_range")
           << ',' << p.position.x << ',' << p.position.y << ',' << p.position.z << ','
-          << p.velocity.x << ',' << p.velocity.y << ',' << p.velocity.z << ',' << p.density
-          << '\n';
+          << p.velocity.x << ',' << p.velocity.y << ',' << p.velocity.z << ',' << p.density << '\n';
     }
     pending_.clear();
   }
@@ -214,8 +215,8 @@ RunResult run_simulation(const RunOptions& options, std::ostream& log) {
         counters = get_counters(frame);
         loaded = true;
         summary.restarted_from_frame = static_cast<std::int64_t>(index);
-        log << "restart: continuing from " << path.string() << " (t = " << frame.time
-            << " s, step " << frame.step << ")\n";
+        log << "restart: continuing from " << path.string() << " (t = " << frame.time << " s, step "
+            << frame.step << ")\n";
         break;
       } catch (const std::exception& damaged) {
         log << "restart: skipping " << path.string() << ": " << damaged.what() << "\n";
@@ -270,8 +271,8 @@ RunResult run_simulation(const RunOptions& options, std::ostream& log) {
       result.status = "interrupted";
       result.exit_code = 3;
       result.message = std::string("stopped by ") +
-                       (stop_signal.load() == SIGINT ? "SIGINT" : "SIGTERM") + " at t = " +
-                       std::to_string(counters.time) + " s; continue with --restart";
+                       (stop_signal.load() == SIGINT ? "SIGINT" : "SIGTERM") +
+                       " at t = " + std::to_string(counters.time) + " s; continue with --restart";
       break;
     }
     particle_steps += static_cast<double>(backend->particle_count());
@@ -296,7 +297,8 @@ RunResult run_simulation(const RunOptions& options, std::ostream& log) {
               << ". Lower CFLnumber (now " << parameters.cfl_number
               << "), use density diffusion (DensityDT=fourtakas), raise Visco (now "
               << parameters.viscosity << ") or refine dp.";
-    } else if (counters.consecutive_dt_min >= static_cast<std::uint64_t>(parameters.dt_min_max_steps)) {
+    } else if (counters.consecutive_dt_min >=
+               static_cast<std::uint64_t>(parameters.dt_min_max_steps)) {
       failure << "run unstable at t = " << counters.time << " s (step " << counters.step
               << "): the time step stayed at DtMin = " << settings.dt_min << " s for "
               << counters.consecutive_dt_min

@@ -11,8 +11,8 @@
 namespace scree {
 
 struct RunResult {
-  int exit_code = 0;        // 0 finished, 1 bad input, 2 unstable, 3 interrupted
-  std::string status;       // finished | unstable | interrupted | failed
+  int exit_code = 0;   // 0 finished, 1 bad input, 2 unstable, 3 interrupted
+  std::string status;  // finished | unstable | interrupted | failed
   std::string message;
 };
 

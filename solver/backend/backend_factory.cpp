@@ -23,8 +23,9 @@ std::unique_ptr<Backend> make_backend(const std::string& name, const SolverSetti
 #if defined(SCREE_HAVE_CUDA)
     return make_cuda_backend(settings);
 #else
-    throw std::runtime_error("this scree-solver was built without CUDA; use --backend cpu or "
-                             "rebuild with nvcc installed");
+    throw std::runtime_error(
+        "this scree-solver was built without CUDA; use --backend cpu or "
+        "rebuild with nvcc installed");
 #endif
   }
   throw std::invalid_argument("unknown backend '" + name + "' (cpu or gpu)");

@@ -3,7 +3,6 @@
 #include <cmath>
 #include <stdexcept>
 
-
 namespace scree {
 
 namespace {
@@ -33,11 +32,11 @@ CellGrid make_cell_grid(const io::CaseParameters& p, double support) {
       // The period must hold a whole number of cells of at least the wanted size.
       count = static_cast<int>(std::floor(length / wanted_cell));
       if (count < 2 * p.cell_divisions + 1) {
-        throw std::invalid_argument(
-            std::string("periodic axis ") + "xyz"[axis] + " is " + std::to_string(length) +
-            " m long, shorter than " + std::to_string(2 * p.cell_divisions + 1) +
-            " cells of the kernel support (" + std::to_string(wanted_cell) +
-            " m); lengthen the domain or reduce hdp/dp");
+        throw std::invalid_argument(std::string("periodic axis ") + "xyz"[axis] + " is " +
+                                    std::to_string(length) + " m long, shorter than " +
+                                    std::to_string(2 * p.cell_divisions + 1) +
+                                    " cells of the kernel support (" + std::to_string(wanted_cell) +
+                                    " m); lengthen the domain or reduce hdp/dp");
       }
       *size[axis] = length / count;
     } else {
@@ -77,8 +76,8 @@ SolverSettings make_solver_settings(const io::CaseParameters& p) {
   settings.domain_max = {p.domain_max[0], p.domain_max[1], p.domain_max[2]};
   for (int axis = 0; axis < 3; ++axis) settings.periodic[axis] = p.periodic[axis];
   // DtMin default: a hundred-thousandth of the acoustic CFL step.
-  settings.dt_min = p.dt_min > 0 ? p.dt_min
-                                 : 1e-5 * p.cfl_number * p.smoothing_length / p.speed_of_sound;
+  settings.dt_min =
+      p.dt_min > 0 ? p.dt_min : 1e-5 * p.cfl_number * p.smoothing_length / p.speed_of_sound;
 
   FluidModel& model = settings.model;
   const auto h = static_cast<float>(p.smoothing_length);

@@ -1,7 +1,7 @@
 // Symplectic position-Verlet scheme (Leimkuhler et al. 1996; as in DualSPHysics, Crespo et al.
 // 2015, Comput. Phys. Commun. 187:204, eqs. 21-23). Per particle, second order in time:
-//   predictor:  r^{n+1/2} = r^n + dt/2 v^n,  v^{n+1/2} = v^n + dt/2 a^n,  rho^{n+1/2} = rho^n + dt/2 D^n
-//   corrector:  v^{n+1} = v^n + dt a^{n+1/2},  r^{n+1} = r^n + dt (v^{n+1} + v^n)/2,
+//   predictor:  r^{n+1/2} = r^n + dt/2 v^n,  v^{n+1/2} = v^n + dt/2 a^n,  rho^{n+1/2} = rho^n +
+//   dt/2 D^n corrector:  v^{n+1} = v^n + dt a^{n+1/2},  r^{n+1} = r^n + dt (v^{n+1} + v^n)/2,
 //               rho^{n+1} = rho^n (2 - eps)/(2 + eps),  eps = -(D^{n+1/2}/rho^{n+1/2}) dt.
 // Boundary particles keep position and velocity; their density is clamped at rho0 from below
 // (DBC: a wall never pulls fluid in).
@@ -18,9 +18,9 @@ struct ParticleSnapshot {
   float density;
 };
 
-SCREE_HOSTDEVICE SCREE_FORCEINLINE ParticleSnapshot symplectic_predictor(
-    const ParticleSnapshot& start, const Vector3f& acceleration, float density_rate, double dt,
-    bool moves, float reference_density) {
+SCREE_HOSTDEVICE SCREE_FORCEINLINE ParticleSnapshot
+symplectic_predictor(const ParticleSnapshot& start, const Vector3f& acceleration,
+                     float density_rate, double dt, bool moves, float reference_density) {
   ParticleSnapshot half;
   const float half_dt = static_cast<float>(0.5 * dt);
   half.density = start.density + half_dt * density_rate;

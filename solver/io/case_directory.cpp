@@ -81,12 +81,11 @@ CaseData read_case_directory(const std::string& case_directory) {
   }
   if (data.particles.particle_count !=
       data.parameters.fluid_count + data.parameters.boundary_count) {
-    throw std::runtime_error(case_directory + ": particles.bin holds " +
-                             std::to_string(data.particles.particle_count) +
-                             " particles but parameters.txt says " +
-                             std::to_string(data.parameters.fluid_count) + " fluid + " +
-                             std::to_string(data.parameters.boundary_count) +
-                             " boundary; regenerate the case with scree-gencase");
+    throw std::runtime_error(
+        case_directory + ": particles.bin holds " + std::to_string(data.particles.particle_count) +
+        " particles but parameters.txt says " + std::to_string(data.parameters.fluid_count) +
+        " fluid + " + std::to_string(data.parameters.boundary_count) +
+        " boundary; regenerate the case with scree-gencase");
   }
   check_body_particles(case_directory, data);
   return data;

@@ -57,9 +57,15 @@ void visit_parameters(Parameters& p, Visitor&& visit) {
   visit("boundary_count", p.boundary_count);
 }
 
-void format_value(std::ostream& out, const std::string& value) { out << value; }
-void format_value(std::ostream& out, int value) { out << value; }
-void format_value(std::ostream& out, std::uint64_t value) { out << value; }
+void format_value(std::ostream& out, const std::string& value) {
+  out << value;
+}
+void format_value(std::ostream& out, int value) {
+  out << value;
+}
+void format_value(std::ostream& out, std::uint64_t value) {
+  out << value;
+}
 void format_value(std::ostream& out, double value) {
   out << std::setprecision(std::numeric_limits<double>::max_digits10) << value;
 }
@@ -97,8 +103,8 @@ void parse_value(const std::string& text, int& value, const std::string& source,
                  const std::string& key) {
   parse_scalar(text, value, source, line, key, "an integer");
 }
-void parse_value(const std::string& text, std::uint64_t& value, const std::string& source,
-                 int line, const std::string& key) {
+void parse_value(const std::string& text, std::uint64_t& value, const std::string& source, int line,
+                 const std::string& key) {
   parse_scalar(text, value, source, line, key, "a count");
 }
 void parse_value(const std::string& text, double& value, const std::string& source, int line,

@@ -33,21 +33,21 @@ struct CaseParameters {
   std::array<bool, 3> periodic = {false, false, false};
 
   // Execution.
-  std::string step_algorithm = "symplectic";  // StepAlgorithm: symplectic | verlet
-  int verlet_steps = 40;                      // VerletSteps
-  std::string kernel = "wendland";            // Kernel: wendland | cubic
+  std::string step_algorithm = "symplectic";       // StepAlgorithm: symplectic | verlet
+  int verlet_steps = 40;                           // VerletSteps
+  std::string kernel = "wendland";                 // Kernel: wendland | cubic
   std::string viscosity_treatment = "artificial";  // ViscoTreatment: artificial | laminar
-  double viscosity = 0.01;                         // Visco: alpha (artificial) or nu (laminar, m2/s)
-  double viscosity_boundary_factor = 1.0;          // ViscoBoundFactor
-  std::string density_diffusion = "fourtakas";     // DensityDT: none | molteni | fourtakas
-  double density_diffusion_value = 0.1;            // DensityDTvalue (delta)
-  double time_max = 1.0;                           // TimeMax
-  double time_out = 0.01;                          // TimeOut
-  double dt_initial = 0.0;                         // DtIni (0: from the constraints)
-  double dt_min = 0.0;                             // DtMin (0: 1e-5 of the initial CFL dt)
-  double rhop_out_min = 700.0;                     // RhopOutMin
-  double rhop_out_max = 1300.0;                    // RhopOutMax
-  double gravity_ramp_time = 0.0;  // GravityRampTime: gravity ramped over this time (Adami 2012)
+  double viscosity = 0.01;                      // Visco: alpha (artificial) or nu (laminar, m2/s)
+  double viscosity_boundary_factor = 1.0;       // ViscoBoundFactor
+  std::string density_diffusion = "fourtakas";  // DensityDT: none | molteni | fourtakas
+  double density_diffusion_value = 0.1;         // DensityDTvalue (delta)
+  double time_max = 1.0;                        // TimeMax
+  double time_out = 0.01;                       // TimeOut
+  double dt_initial = 0.0;                      // DtIni (0: from the constraints)
+  double dt_min = 0.0;                          // DtMin (0: 1e-5 of the initial CFL dt)
+  double rhop_out_min = 700.0;                  // RhopOutMin
+  double rhop_out_max = 1300.0;                 // RhopOutMax
+  double gravity_ramp_time = 0.0;   // GravityRampTime: gravity ramped over this time (Adami 2012)
   double max_lost_fraction = 0.05;  // MaxLostFraction: stop when more particles are lost
   int dt_min_max_steps = 100;       // DtMinMaxSteps: stop after this many steps at DtMin in a row
   int cell_divisions = 2;           // CellDivisions: cell size = kernel support / this (1 or 2;

@@ -24,13 +24,21 @@ const char* field_type_name(FieldType type);
 template <class T>
 FieldType field_type_of();
 template <>
-inline FieldType field_type_of<float>() { return FieldType::float32; }
+inline FieldType field_type_of<float>() {
+  return FieldType::float32;
+}
 template <>
-inline FieldType field_type_of<double>() { return FieldType::float64; }
+inline FieldType field_type_of<double>() {
+  return FieldType::float64;
+}
 template <>
-inline FieldType field_type_of<std::uint32_t>() { return FieldType::uint32; }
+inline FieldType field_type_of<std::uint32_t>() {
+  return FieldType::uint32;
+}
 template <>
-inline FieldType field_type_of<std::uint8_t>() { return FieldType::uint8; }
+inline FieldType field_type_of<std::uint8_t>() {
+  return FieldType::uint8;
+}
 
 struct FrameField {
   std::string name;

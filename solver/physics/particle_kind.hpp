@@ -13,7 +13,9 @@ enum class ParticleType : std::uint32_t { fluid = 0, boundary = 1, body = 2 };
 SCREE_HOSTDEVICE inline ParticleType particle_type(std::uint32_t kind) {
   return static_cast<ParticleType>(kind & 0xffu);
 }
-SCREE_HOSTDEVICE inline std::uint32_t particle_body_index(std::uint32_t kind) { return kind >> 8; }
+SCREE_HOSTDEVICE inline std::uint32_t particle_body_index(std::uint32_t kind) {
+  return kind >> 8;
+}
 SCREE_HOSTDEVICE inline std::uint32_t make_particle_kind(ParticleType type,
                                                          std::uint32_t body_index = 0) {
   return static_cast<std::uint32_t>(type) | (body_index << 8);

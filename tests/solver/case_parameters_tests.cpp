@@ -18,8 +18,8 @@ TEST_CASE("case parameters round-trip exactly", "[parameters]") {
 }
 
 TEST_CASE("bad case parameters are refused with the key named", "[parameters]") {
-  const std::string good = scree::io::format_case_parameters(
-      scree::testing::box_parameters(2, 0.3, 0.01, false));
+  const std::string good =
+      scree::io::format_case_parameters(scree::testing::box_parameters(2, 0.3, 0.01, false));
   REQUIRE_THROWS_WITH(scree::io::parse_case_parameters(good + "Unknown = 3\n", "p.txt"),
                       Catch::Contains("unknown key 'Unknown'"));
   REQUIRE_THROWS_WITH(scree::io::parse_case_parameters(good + "CFLnumber = 2\n", "p.txt"),

@@ -1,7 +1,6 @@
 // Kernel normalisation (integral of W over its support is 1) and gradient (matches the
 // derivative of W), for both kernels in 2D and 3D.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 
 #include "solver/physics/kernels/cubic_spline.hpp"
@@ -26,8 +25,8 @@ double integrate_kernel(const Kernel& kernel, int dimensions) {
       }
       for (int j = 0; j < samples; ++j) {
         const double y = -2.0 * h + (j + 0.5) * step;
-        sum += kernel.value(static_cast<float>(std::sqrt(x * x + y * y + z * z))) * step * step *
-               step;
+        sum +=
+            kernel.value(static_cast<float>(std::sqrt(x * x + y * y + z * z))) * step * step * step;
       }
     }
   }

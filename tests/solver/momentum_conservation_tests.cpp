@@ -1,7 +1,6 @@
 // In a fully periodic box without gravity, the pairwise-antisymmetric SPH forces conserve the
 // total linear momentum (to float round-off), and mass is conserved exactly.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 
 #include "solver/backend/backend.hpp"

@@ -1,7 +1,6 @@
 // The cell walk finds exactly the pairs a brute-force N^2 search finds (periodic images included).
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <set>
 #include <utility>
@@ -48,23 +47,24 @@ void compare_with_brute_force(int dimensions, bool periodic, int cell_divisions)
   PairSet walked, brute;
   const scree::CellNeighbourWalker walker{grid, cell_begin.data()};
   for (std::uint32_t a = 0; a < sorted.size(); ++a) {
-    walker.for_each_segment(sorted[a], [&](std::uint32_t begin, std::uint32_t end,
-                                           const scree::Vector3d& shift) {
-      for (std::uint32_t b = begin; b < end; ++b) {
-        if (b == a) continue;
-        const scree::Vector3d r = sorted[a] - (sorted[b] + shift);
-        if (scree::squared_norm(r) < support * support) {
-          const bool inserted = walked.insert({permutation[a], permutation[b]}).second;
-          REQUIRE(inserted);  // no pair is visited twice
-        }
-      }
-    });
+    walker.for_each_segment(
+        sorted[a], [&](std::uint32_t begin, std::uint32_t end, const scree::Vector3d& shift) {
+          for (std::uint32_t b = begin; b < end; ++b) {
+            if (b == a) continue;
+            const scree::Vector3d r = sorted[a] - (sorted[b] + shift);
+            if (scree::squared_norm(r) < support * support) {
+              const bool inserted = walked.insert({permutation[a], permutation[b]}).second;
+              REQUIRE(inserted);  // no pair is visited twice
+            }
+          }
+        });
   }
   for (std::uint32_t a = 0; a < positions.size(); ++a)
     for (std::uint32_t b = 0; b < positions.size(); ++b) {
       if (a == b) continue;
       const double dx = minimum_image(positions[a].x - positions[b].x, length, periodic);
-      const double dy = minimum_image(positions[a].y - positions[b].y, length, periodic && dimensions == 3);
+      const double dy =
+          minimum_image(positions[a].y - positions[b].y, length, periodic && dimensions == 3);
       const double dz = minimum_image(positions[a].z - positions[b].z, length, periodic);
       if (dx * dx + dy * dy + dz * dz < support * support) brute.insert({a, b});
     }

@@ -1,7 +1,6 @@
 // --restart continues from the last complete frame and reaches the same final state, bit for bit,
 // as an uninterrupted run; an output folder with frames is never overwritten without --restart.
 #include <catch2/catch.hpp>
-
 #include <filesystem>
 #include <sstream>
 
@@ -24,8 +23,8 @@ std::string make_case(const fs::path& folder, const std::string& algorithm) {
   const scree::SolverSettings settings = scree::make_solver_settings(parameters);
   scree::io::CaseData data;
   data.parameters = parameters;
-  data.particles = scree::frame_from_state(scree::testing::lattice_fluid(parameters, 0.3, 3),
-                                           settings);
+  data.particles =
+      scree::frame_from_state(scree::testing::lattice_fluid(parameters, 0.3, 3), settings);
   const std::string path = (folder / "case").string();
   scree::io::write_case_directory(path, data);
   return path;
@@ -90,7 +89,8 @@ TEST_CASE("restart skips a damaged last frame", "[restart]") {
   REQUIRE(run(case_directory, folder / "out", 0.012, false).exit_code == 0);
   const scree::io::Frame good = last_frame(folder / "out");
   // A later frame torn in half (as a crash of another writer could leave it).
-  const fs::path torn = folder / "out" / "frames" / scree::io::frame_file_name(good.frame_index + 1);
+  const fs::path torn =
+      folder / "out" / "frames" / scree::io::frame_file_name(good.frame_index + 1);
   fs::copy_file(folder / "out" / "frames" / scree::io::frame_file_name(good.frame_index), torn);
   fs::resize_file(torn, fs::file_size(torn) / 2);
   REQUIRE(run(case_directory, folder / "out", 0.02, true).exit_code == 0);

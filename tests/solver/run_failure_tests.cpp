@@ -1,7 +1,6 @@
 // Runs that go wrong stop with a message naming the particle, place and fix, keep every frame
 // already written, and say so in run.json; particles leaving the domain are removed and counted.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <filesystem>
 #include <fstream>

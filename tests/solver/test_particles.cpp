@@ -47,8 +47,8 @@ ParticleState lattice_fluid(const io::CaseParameters& p, double velocity_amplitu
       for (int i = 0; i < per_axis; ++i) {
         state.id.push_back(id++);
         state.kind.push_back(make_particle_kind(ParticleType::fluid));
-        state.position.push_back({(i + 0.5) * p.dp, p.dimensions == 2 ? 0.0 : (j + 0.5) * p.dp,
-                                  (k + 0.5) * p.dp});
+        state.position.push_back(
+            {(i + 0.5) * p.dp, p.dimensions == 2 ? 0.0 : (j + 0.5) * p.dp, (k + 0.5) * p.dp});
         auto random_component = [&] {
           return static_cast<float>(velocity_amplitude * (2.0 * uniform_number(random_state) - 1));
         };
@@ -56,8 +56,8 @@ ParticleState lattice_fluid(const io::CaseParameters& p, double velocity_amplitu
         const float vy = p.dimensions == 2 ? 0.0f : random_component();
         const float vz = random_component();
         state.velocity.push_back({vx, vy, vz});
-        state.density.push_back(static_cast<float>(p.reference_density *
-                                                   (1.0 + 1e-3 * uniform_number(random_state))));
+        state.density.push_back(
+            static_cast<float>(p.reference_density * (1.0 + 1e-3 * uniform_number(random_state))));
       }
   return state;
 }

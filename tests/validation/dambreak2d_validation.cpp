@@ -4,9 +4,8 @@
 // slip-wall model (release of the column, no-slip bed), the SPH front leads by 7-10 % at
 // dp = a/40 and by more at a/60 (measured: +12.7 % at T = 1.19), so a finer resolution does not
 // close the gap. The literature accepts 5-10 % and reports SPH fronts leading.
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
 
@@ -46,8 +45,8 @@ double front_position(const scree::io::Frame& frame, double dp) {
 }  // namespace
 
 TEST_CASE("2D dam break front follows Martin & Moyce within 7 %", "[validation][dambreak2d]") {
-  const std::string reference = std::string(SCREE_SOURCE_DIR) +
-                                "/cases/dambreak2d/reference/front_position.csv";
+  const std::string reference =
+      std::string(SCREE_SOURCE_DIR) + "/cases/dambreak2d/reference/front_position.csv";
   const auto experiment = scree::validation::read_reference_table(reference);
   REQUIRE(experiment.size() == 15);
 
@@ -76,8 +75,10 @@ TEST_CASE("2D dam break front follows Martin & Moyce within 7 %", "[validation][
     if (early) worst_early = std::max(worst_early, std::abs(error));
     if (late) worst = std::max(worst, std::abs(error));
   }
-  std::printf("  largest |error|: %.1f %% for 0.5 <= T < 2 (tolerance 12 %%), %.1f %% for "
-              "2 <= T <= 3 (tolerance 7 %%)\n", 100 * worst_early, 100 * worst);
+  std::printf(
+      "  largest |error|: %.1f %% for 0.5 <= T < 2 (tolerance 12 %%), %.1f %% for "
+      "2 <= T <= 3 (tolerance 7 %%)\n",
+      100 * worst_early, 100 * worst);
   REQUIRE(worst_early <= 0.12);
   REQUIRE(worst <= 0.07);
 }

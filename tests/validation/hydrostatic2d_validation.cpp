@@ -1,9 +1,8 @@
 // 2D hydrostatic tank (Adami et al. 2012, sec. 6 setup; ../shared/reference/fluid_tests): after
 // settling, the interior pressure matches rho0 g (H - z) within 2 % of rho0 g H, no particle is
 // lost, and max |u| < 1e-3 sqrt(g H) (issue 2 tolerances).
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -82,8 +81,10 @@ TEST_CASE("hydrostatic 2D tank settles to rho g (H - z)", "[validation][hydrosta
     }
   }
   const double velocity_limit = 1e-3 * std::sqrt(g * depth);
-  std::printf("  largest pressure error %.2f %% of rho g H (tolerance 2 %%); max |u| %.2e m/s "
-              "(tolerance %.2e)\n", 100 * worst, fastest, velocity_limit);
+  std::printf(
+      "  largest pressure error %.2f %% of rho g H (tolerance 2 %%); max |u| %.2e m/s "
+      "(tolerance %.2e)\n",
+      100 * worst, fastest, velocity_limit);
   REQUIRE(worst <= 0.02);
   REQUIRE(fastest < velocity_limit);
 }

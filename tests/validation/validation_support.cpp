@@ -1,8 +1,7 @@
 #include "validation_support.hpp"
 
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -23,11 +22,10 @@ std::string run_case(const std::string& case_xml, const std::string& name,
   std::filesystem::create_directories(root);
   const std::string case_directory = (root / "case").string();
   const std::string output_directory = (root / "out").string();
-  run_command(std::string(SCREE_GENCASE_EXECUTABLE) + " " + case_xml + " " + case_directory +
-              " " + extra_gencase + " > " + (root / "gencase.log").string() + " 2>&1");
-  run_command(std::string(SCREE_SOLVER_EXECUTABLE) + " " + case_directory + " " +
-              output_directory + " --quiet " + extra_solver + " 2> " +
-              (root / "solver.log").string());
+  run_command(std::string(SCREE_GENCASE_EXECUTABLE) + " " + case_xml + " " + case_directory + " " +
+              extra_gencase + " > " + (root / "gencase.log").string() + " 2>&1");
+  run_command(std::string(SCREE_SOLVER_EXECUTABLE) + " " + case_directory + " " + output_directory +
+              " --quiet " + extra_solver + " 2> " + (root / "solver.log").string());
   return output_directory;
 }
 

@@ -12,7 +12,7 @@ namespace scree {
 struct TaitEquationOfState {
   float reference_density;  // rho0
   float gamma;
-  float b_coefficient;      // B
+  float b_coefficient;          // B
   float reference_sound_speed;  // c0
   float inverse_reference_density;
   bool gamma_is_seven;

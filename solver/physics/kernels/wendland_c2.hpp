@@ -10,8 +10,8 @@ namespace scree {
 
 struct WendlandC2Kernel {
   float smoothing_length;
-  float normalisation;        // alpha_D
-  float gradient_factor;      // -5 alpha_D / h^2, so that (1/r) dW/dr = gradient_factor (1-q/2)^3
+  float normalisation;    // alpha_D
+  float gradient_factor;  // -5 alpha_D / h^2, so that (1/r) dW/dr = gradient_factor (1-q/2)^3
   float inverse_smoothing_length;
 
   static WendlandC2Kernel make(float h, int dimensions) {
@@ -19,8 +19,8 @@ struct WendlandC2Kernel {
     WendlandC2Kernel kernel;
     kernel.smoothing_length = h;
     kernel.inverse_smoothing_length = 1.0f / h;
-    kernel.normalisation = dimensions == 2 ? 7.0f / (4.0f * pi * h * h)
-                                           : 21.0f / (16.0f * pi * h * h * h);
+    kernel.normalisation =
+        dimensions == 2 ? 7.0f / (4.0f * pi * h * h) : 21.0f / (16.0f * pi * h * h * h);
     kernel.gradient_factor = -5.0f * kernel.normalisation / (h * h);
     return kernel;
   }

@@ -1,5 +1,6 @@
 // Density diffusion ("delta-SPH") terms added to the continuity equation of fluid particle a:
-//   D_a = -2 delta h c0 sum_b (rho_b - rho_a - rho^H_ba) (r_ab . grad_a W_ab) / (r_ab^2 + eta^2) m_b/rho_b
+//   D_a = -2 delta h c0 sum_b (rho_b - rho_a - rho^H_ba) (r_ab . grad_a W_ab) / (r_ab^2 + eta^2)
+//   m_b/rho_b
 // Molteni & Colagrossi (2009, Comput. Phys. Commun. 180:861): rho^H_ba = 0.
 // Fourtakas et al. (2019, Comput. Fluids 190:346, eq. 12): the hydrostatic part is removed,
 //   rho^H_ba = rho^H_b - rho^H_a.

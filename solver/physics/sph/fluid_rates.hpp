@@ -25,9 +25,9 @@
 namespace scree {
 
 struct ParticleRates {
-  Vector3f acceleration;         // dv/dt including gravity (zero for boundary particles)
-  float density_rate;            // drho/dt
-  float maximum_viscous_rate;    // max_b |h v_ab . r_ab / (r^2 + eta^2)|, for the CFL constraint
+  Vector3f acceleration;       // dv/dt including gravity (zero for boundary particles)
+  float density_rate;          // drho/dt
+  float maximum_viscous_rate;  // max_b |h v_ab . r_ab / (r^2 + eta^2)|, for the CFL constraint
 };
 
 // View: position(i) -> Vector3d, velocity(i) -> Vector3f, density(i), pressure(i), kind(i).
@@ -72,8 +72,8 @@ SCREE_HOSTDEVICE ParticleRates compute_fluid_rates(std::uint32_t a, const View& 
 
       density_rate += mass_b * velocity_dot_position * gradient_factor;
       const float viscous_rate = fabsf(h * velocity_dot_position * inverse_softened_distance);
-      maximum_viscous_rate = viscous_rate > maximum_viscous_rate ? viscous_rate
-                                                                 : maximum_viscous_rate;
+      maximum_viscous_rate =
+          viscous_rate > maximum_viscous_rate ? viscous_rate : maximum_viscous_rate;
       if (!fluid_a) continue;
 
       // Momentum: pressure and viscosity.
