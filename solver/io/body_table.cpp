@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "solver/io/atomic_file.hpp"
+#include "solver/io/key_value_text.hpp"
 
 namespace scree::io {
 
@@ -40,89 +41,8 @@ void visit_body_record(Record& body, Visitor&& visit) {
   visit("mesh.translate", body.translate);
 }
 
-void format_value(std::ostream& out, const std::string& value) {
-  out << value;
-}
-void format_value(std::ostream& out, int value) {
-  out << value;
-}
-void format_value(std::ostream& out, std::uint64_t value) {
-  out << value;
-}
-void format_value(std::ostream& out, double value) {
-  out << std::setprecision(std::numeric_limits<double>::max_digits10) << value;
-}
-template <std::size_t N>
-void format_value(std::ostream& out, const std::array<double, N>& values) {
-  for (std::size_t i = 0; i < N; ++i) {
-    if (i > 0) out << ' ';
-    format_value(out, values[i]);
-  }
-}
-
-struct Entry {
-  std::string value;
-  int line = 0;
-};
-
-[[noreturn]] void fail_at(const std::string& source, int line, const std::string& message) {
-  throw std::invalid_argument(source + ":" + std::to_string(line) + ": " + message +
-                              "; regenerate the case with scree-gencase");
-}
-
-void parse_value(const Entry& entry, std::string& value, const std::string& source,
-                 const std::string& key) {
-  if (entry.value.empty()) fail_at(source, entry.line, "'" + key + "' is empty");
-  value = entry.value;
-}
-
-template <class T>
-void parse_scalar(const Entry& entry, T& value, const std::string& source, const std::string& key,
-                  const char* expected) {
-  std::istringstream in(entry.value);
-  T parsed{};
-  if (!(in >> parsed) || !(in >> std::ws).eof())
-    fail_at(source, entry.line, "'" + key + " = " + entry.value + "' is not " + expected);
-  value = parsed;
-}
-void parse_value(const Entry& entry, int& value, const std::string& source,
-                 const std::string& key) {
-  parse_scalar(entry, value, source, key, "an integer");
-}
-void parse_value(const Entry& entry, std::uint64_t& value, const std::string& source,
-                 const std::string& key) {
-  if (entry.value.find('-') != std::string::npos)
-    fail_at(source, entry.line, "'" + key + " = " + entry.value + "' is not a count");
-  parse_scalar(entry, value, source, key, "a count");
-}
-void parse_value(const Entry& entry, double& value, const std::string& source,
-                 const std::string& key) {
-  parse_scalar(entry, value, source, key, "a number");
-  if (!std::isfinite(value))
-    fail_at(source, entry.line, "'" + key + " = " + entry.value + "' is not a finite number");
-}
-template <std::size_t N>
-void parse_value(const Entry& entry, std::array<double, N>& values, const std::string& source,
-                 const std::string& key) {
-  std::istringstream in(entry.value);
-  const std::string expected = std::to_string(N) + " numbers";
-  for (double& component : values) {
-    if (!(in >> component) || !std::isfinite(component))
-      fail_at(source, entry.line, "'" + key + " = " + entry.value + "' is not " + expected);
-  }
-  if (!(in >> std::ws).eof())
-    fail_at(source, entry.line, "'" + key + " = " + entry.value + "' is not " + expected);
-}
-
-std::string trim(const std::string& text) {
-  const auto begin = text.find_first_not_of(" \t\r");
-  if (begin == std::string::npos) return "";
-  const auto end = text.find_last_not_of(" \t\r");
-  return text.substr(begin, end - begin + 1);
-}
-
 // Fills `body` from the entries of its section; every key is required, none may be unknown.
-void parse_body_section(const std::map<std::string, Entry>& entries, int section_line,
+void parse_body_section(const std::map<std::string, KeyValueEntry>& entries, int section_line,
                         const std::string& source, BodyRecord& body) {
   std::size_t known = 0;
   visit_body_record(body, [&](const std::string& key, auto& value) {
@@ -180,8 +100,8 @@ std::string format_body_table(const BodyTable& table) {
 }
 
 BodyTable parse_body_table(const std::string& text, const std::string& source) {
-  std::map<std::string, Entry> header;
-  std::vector<std::map<std::string, Entry>> sections;
+  std::map<std::string, KeyValueEntry> header;
+  std::vector<std::map<std::string, KeyValueEntry>> sections;
   std::vector<int> section_lines;
   std::istringstream in(text);
   std::string line;

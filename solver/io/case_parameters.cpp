@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "solver/io/atomic_file.hpp"
+#include "solver/io/key_value_text.hpp"
 
 namespace scree::io {
 
@@ -57,86 +58,6 @@ void visit_parameters(Parameters& p, Visitor&& visit) {
   visit("boundary_count", p.boundary_count);
 }
 
-void format_value(std::ostream& out, const std::string& value) {
-  out << value;
-}
-void format_value(std::ostream& out, int value) {
-  out << value;
-}
-void format_value(std::ostream& out, std::uint64_t value) {
-  out << value;
-}
-void format_value(std::ostream& out, double value) {
-  out << std::setprecision(std::numeric_limits<double>::max_digits10) << value;
-}
-void format_value(std::ostream& out, const std::array<double, 3>& value) {
-  format_value(out, value[0]);
-  out << ' ';
-  format_value(out, value[1]);
-  out << ' ';
-  format_value(out, value[2]);
-}
-void format_value(std::ostream& out, const std::array<bool, 3>& value) {
-  out << (value[0] ? 1 : 0) << ' ' << (value[1] ? 1 : 0) << ' ' << (value[2] ? 1 : 0);
-}
-
-[[noreturn]] void fail_value(const std::string& source, int line, const std::string& key,
-                             const std::string& text, const char* expected) {
-  throw std::invalid_argument(source + ":" + std::to_string(line) + ": '" + key + " = " + text +
-                              "' is not " + expected + "; regenerate the case with scree-gencase");
-}
-
-template <class T>
-void parse_scalar(const std::string& text, T& value, const std::string& source, int line,
-                  const std::string& key, const char* expected) {
-  std::istringstream in(text);
-  T parsed{};
-  if (!(in >> parsed) || !(in >> std::ws).eof()) fail_value(source, line, key, text, expected);
-  value = parsed;
-}
-
-void parse_value(const std::string& text, std::string& value, const std::string&, int,
-                 const std::string&) {
-  value = text;
-}
-void parse_value(const std::string& text, int& value, const std::string& source, int line,
-                 const std::string& key) {
-  parse_scalar(text, value, source, line, key, "an integer");
-}
-void parse_value(const std::string& text, std::uint64_t& value, const std::string& source, int line,
-                 const std::string& key) {
-  parse_scalar(text, value, source, line, key, "a count");
-}
-void parse_value(const std::string& text, double& value, const std::string& source, int line,
-                 const std::string& key) {
-  parse_scalar(text, value, source, line, key, "a number");
-  if (!std::isfinite(value)) fail_value(source, line, key, text, "a finite number");
-}
-void parse_value(const std::string& text, std::array<double, 3>& value, const std::string& source,
-                 int line, const std::string& key) {
-  std::istringstream in(text);
-  for (double& component : value)
-    if (!(in >> component) || !std::isfinite(component))
-      fail_value(source, line, key, text, "three numbers");
-  if (!(in >> std::ws).eof()) fail_value(source, line, key, text, "three numbers");
-}
-void parse_value(const std::string& text, std::array<bool, 3>& value, const std::string& source,
-                 int line, const std::string& key) {
-  std::istringstream in(text);
-  for (bool& component : value) {
-    int flag = 0;
-    if (!(in >> flag) || (flag != 0 && flag != 1)) fail_value(source, line, key, text, "three 0/1");
-    component = flag == 1;
-  }
-}
-
-std::string trim(const std::string& text) {
-  const auto begin = text.find_first_not_of(" \t\r");
-  if (begin == std::string::npos) return "";
-  const auto end = text.find_last_not_of(" \t\r");
-  return text.substr(begin, end - begin + 1);
-}
-
 }  // namespace
 
 std::string format_case_parameters(const CaseParameters& parameters) {
@@ -151,7 +72,7 @@ std::string format_case_parameters(const CaseParameters& parameters) {
 }
 
 CaseParameters parse_case_parameters(const std::string& text, const std::string& source) {
-  std::map<std::string, std::pair<std::string, int>> entries;
+  std::map<std::string, KeyValueEntry> entries;
   std::istringstream in(text);
   std::string line;
   int line_number = 0;
@@ -160,15 +81,10 @@ CaseParameters parse_case_parameters(const std::string& text, const std::string&
     const std::string content = trim(line.substr(0, line.find('#')));
     if (content.empty()) continue;
     const auto equals = content.find('=');
-    if (equals == std::string::npos) {
-      throw std::invalid_argument(source + ":" + std::to_string(line_number) + ": '" + content +
-                                  "' is not 'key = value'");
-    }
+    if (equals == std::string::npos)
+      fail_at(source, line_number, "'" + content + "' is not 'key = value'");
     const std::string key = trim(content.substr(0, equals));
-    if (entries.count(key)) {
-      throw std::invalid_argument(source + ":" + std::to_string(line_number) + ": key '" + key +
-                                  "' given twice");
-    }
+    if (entries.count(key)) fail_at(source, line_number, "key '" + key + "' given twice");
     entries[key] = {trim(content.substr(equals + 1)), line_number};
   }
   CaseParameters parameters;
@@ -176,14 +92,11 @@ CaseParameters parse_case_parameters(const std::string& text, const std::string&
   visit_parameters(parameters, [&](const char* key, auto& value) {
     known.insert(key);
     const auto found = entries.find(key);
-    if (found != entries.end())
-      parse_value(found->second.first, value, source, found->second.second, key);
+    if (found != entries.end()) parse_value(found->second, value, source, key);
   });
   for (const auto& [key, entry] : entries) {
-    if (!known.count(key)) {
-      throw std::invalid_argument(source + ":" + std::to_string(entry.second) + ": unknown key '" +
-                                  key + "' (this build does not know it; check the spelling)");
-    }
+    if (!known.count(key))
+      fail_at(source, entry.line, "unknown key '" + key + "' (this build does not know it)");
   }
   for (const char* required : {"dp", "speed_of_sound", "smoothing_length", "eos_b",
                                "fluid_particle_mass", "domain_min", "domain_max"}) {
