@@ -262,7 +262,6 @@ RunResult run_simulation(const RunOptions& options, std::ostream& log) {
   auto last_progress = loop_start;
   double particle_steps = 0.0;
   std::uint64_t steps_this_run = 0;
-  const std::uint64_t initial_step = counters.step;
   bool last_state_written = true;
 
   while (counters.time < time_max * (1.0 - 1e-12)) {
@@ -352,11 +351,10 @@ RunResult run_simulation(const RunOptions& options, std::ostream& log) {
       last_progress = now;
       const double elapsed = std::chrono::duration<double>(now - loop_start).count();
       const double rate = static_cast<double>(steps_this_run) / elapsed;
-      const double simulated_rate = (counters.time - (initial_step == 0 ? 0.0 : 0.0)) / elapsed;
+      // Steps still to go (at the mean dt so far) over the steps per second of this run.
       const double eta = (time_max - counters.time) /
                          std::max(1e-30, counters.dt_sum / static_cast<double>(counters.step)) /
                          std::max(rate, 1e-30);
-      (void)simulated_rate;
       log << "t = " << std::setprecision(5) << counters.time << " / " << time_max << " s  step "
           << counters.step << "  dt " << std::setprecision(3) << report.time_step << " s  "
           << std::setprecision(4) << rate << " steps/s  " << particle_steps / elapsed
