@@ -2,8 +2,8 @@
 //
 // DeviceParticleView is the `View` of compute_fluid_rates (solver/physics/sph/fluid_rates.hpp):
 // positions in double (as on the CPU, so both backends test the same distances), velocity and
-// density packed in one float4 (one 16-byte load per neighbour), and the pressure computed from
-// the density with the very equation of state the CPU backend evaluates into its pressure array
+// density packed in one float4 (one 16-byte load per neighbour), and P/rho^2 computed from the
+// density with the very equation of state the CPU backend evaluates into its pressure-term array
 // (TaitEquationOfState::pressure), which saves 4 bytes per particle and one load per neighbour.
 #pragma once
 
@@ -29,8 +29,10 @@ struct DeviceParticleView {
     return {packed.x, packed.y, packed.z};
   }
   __device__ __forceinline__ float density(std::uint32_t i) const { return velocity_density[i].w; }
-  __device__ __forceinline__ float pressure(std::uint32_t i) const {
-    return equation_of_state.pressure(velocity_density[i].w);
+  // P / rho^2, computed from the density as the CPU backend computes its array.
+  __device__ __forceinline__ float pressure_term(std::uint32_t i) const {
+    const float density = velocity_density[i].w;
+    return equation_of_state.pressure(density) / (density * density);
   }
   __device__ __forceinline__ std::uint32_t kind(std::uint32_t i) const { return kinds[i]; }
 };

@@ -25,12 +25,12 @@ struct HostParticleView {
   const Vector3d* positions;
   const Vector3f* velocities;
   const float* densities;
-  const float* pressures;
+  const float* pressure_terms;  // P / rho^2
   const std::uint32_t* kinds;
   Vector3d position(std::uint32_t i) const { return positions[i]; }
   Vector3f velocity(std::uint32_t i) const { return velocities[i]; }
   float density(std::uint32_t i) const { return densities[i]; }
-  float pressure(std::uint32_t i) const { return pressures[i]; }
+  float pressure_term(std::uint32_t i) const { return pressure_terms[i]; }
   std::uint32_t kind(std::uint32_t i) const { return kinds[i]; }
 };
 
@@ -120,16 +120,18 @@ class OpenmpBackend final : public Backend {
   // Pressure from the equation of state, then the interaction pass; returns the dt constraints.
   TimeStepInputs compute_rates(const FluidModel& model) {
     const std::size_t count = state_.size();
-    pressure_.resize(count);
+    pressure_term_.resize(count);
     acceleration_.resize(count);
     density_rate_.resize(count);
     const std::int64_t n = static_cast<std::int64_t>(count);
 #pragma omp parallel for schedule(static)
-    for (std::int64_t i = 0; i < n; ++i)
-      pressure_[i] = model.equation_of_state.pressure(state_.density[i]);
+    for (std::int64_t i = 0; i < n; ++i) {
+      const float density = state_.density[i];
+      pressure_term_[i] = model.equation_of_state.pressure(density) / (density * density);
+    }
 
     const HostParticleView view{state_.position.data(), state_.velocity.data(),
-                                state_.density.data(), pressure_.data(), state_.kind.data()};
+                                state_.density.data(), pressure_term_.data(), state_.kind.data()};
     const CellNeighbourWalker walker{settings_.grid, cell_begin_.data()};
     double maximum_force = 0.0;
     double maximum_viscous_rate = 0.0;
@@ -263,7 +265,7 @@ class OpenmpBackend final : public Backend {
   ParticleState state_;
   std::vector<std::uint8_t> drop_;
   std::vector<std::uint8_t> cell_has_fluid_;
-  std::vector<float> pressure_;
+  std::vector<float> pressure_term_;  // P / rho^2 per particle, for the momentum equation
   std::vector<Vector3f> acceleration_;
   std::vector<float> density_rate_;
   std::vector<Vector3d> start_position_;

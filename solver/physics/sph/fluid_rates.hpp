@@ -30,7 +30,8 @@ struct ParticleRates {
   float maximum_viscous_rate;  // max_b |h v_ab . r_ab / (r^2 + eta^2)|, for the CFL constraint
 };
 
-// View: position(i) -> Vector3d, velocity(i) -> Vector3f, density(i), pressure(i), kind(i).
+// View: position(i) -> Vector3d, velocity(i) -> Vector3f, density(i), kind(i), and
+// pressure_term(i) = P_i / rho_i^2 (from the equation of state; a backend may store or compute it).
 // Walker: for_each_segment(position, visit(begin, end, shift)).
 template <class Kernel, class View, class Walker>
 SCREE_HOSTDEVICE ParticleRates compute_fluid_rates(std::uint32_t a, const View& particles,
@@ -39,9 +40,8 @@ SCREE_HOSTDEVICE ParticleRates compute_fluid_rates(std::uint32_t a, const View& 
   const Vector3d position_a = particles.position(a);
   const Vector3f velocity_a = particles.velocity(a);
   const float density_a = particles.density(a);
-  const float pressure_a = particles.pressure(a);
   const bool fluid_a = is_fluid(particles.kind(a));
-  const float pressure_term_a = pressure_a / (density_a * density_a);
+  const float pressure_term_a = particles.pressure_term(a);
   const float sound_speed_a = model.equation_of_state.sound_speed(density_a);
   const float h = model.smoothing_length;
 
@@ -77,8 +77,7 @@ SCREE_HOSTDEVICE ParticleRates compute_fluid_rates(std::uint32_t a, const View& 
       if (!fluid_a) continue;
 
       // Momentum: pressure and viscosity.
-      const float pressure_b = particles.pressure(b);
-      float pair_factor = pressure_term_a + pressure_b / (density_b * density_b);
+      float pair_factor = pressure_term_a + particles.pressure_term(b);
       const float viscosity_scale = fluid_b ? 1.0f : model.viscosity_boundary_factor;
       if (model.viscosity_treatment == ViscosityTreatment::artificial) {
         if (velocity_dot_position < 0.0f) {  // Monaghan's Pi_ab acts on approaching pairs only
