@@ -28,6 +28,7 @@
 #include "solver/backend/cuda/device_buffer.hpp"
 #include "solver/backend/cuda/phase_timer.hpp"
 #include "solver/backend/cuda/step_kernels.cuh"
+#include "solver/backend/time_step_choice.hpp"
 #include "solver/integrators/time_step.hpp"
 #include "solver/physics/kernels/cubic_spline.hpp"
 #include "solver/physics/kernels/wendland_c2.hpp"
@@ -298,7 +299,7 @@ class CudaBackend final : public Backend {
     SCREE_CUDA_CHECK(
         cudaMemcpyAsync(counters_.data(), &initial, sizeof(initial), cudaMemcpyHostToDevice));
     if (count_ == 0) {
-      choose_time_step({}, time, report);
+      choose_time_step(settings_, {}, time, report);
       return;
     }
     const CellNeighbourWalker walker{settings_.grid, cell_begin_.data()};
@@ -311,8 +312,8 @@ class CudaBackend final : public Backend {
     cuda::StepCounters maxima{};
     download(&maxima, counters_.data(), 1);
     timer_.mark("rates");
-    const double dt =
-        choose_time_step({maxima.maximum_force, maxima.maximum_viscous_rate}, time, report);
+    const double dt = choose_time_step(
+        settings_, {maxima.maximum_force, maxima.maximum_viscous_rate}, time, report);
     const float rho0 = model.equation_of_state.reference_density;
     if (!verlet()) {
       cuda::symplectic_predictor_kernel<<<blocks, cuda::kBlockSize>>>(
@@ -335,14 +336,6 @@ class CudaBackend final : public Backend {
       SCREE_CUDA_CHECK_LAUNCH("verlet_kernel");
       timer_.mark("verlet");
     }
-  }
-
-  double choose_time_step(const TimeStepInputs& inputs, double time, StepReport& report) {
-    const double stable = stable_time_step(inputs, settings_.smoothing_length,
-                                           settings_.sound_speed, settings_.cfl_number);
-    report.time_step = bounded_time_step(stable, time, settings_.dt_initial, settings_.dt_min,
-                                         report.time_step_clamped);
-    return report.time_step;
   }
 
   // Reads the step's counters; reports the first non-finite particle, else the flagged ones in

@@ -7,6 +7,7 @@
 
 #include "solver/backend/backend.hpp"
 #include "solver/backend/particle_checks.hpp"
+#include "solver/backend/time_step_choice.hpp"
 #include "solver/integrators/symplectic.hpp"
 #include "solver/integrators/time_step.hpp"
 #include "solver/integrators/verlet.hpp"
@@ -168,18 +169,10 @@ class OpenmpBackend final : public Backend {
     return {maximum_force, maximum_viscous_rate};
   }
 
-  double choose_time_step(const TimeStepInputs& inputs, double time, StepReport& report) {
-    const double stable = stable_time_step(inputs, settings_.smoothing_length,
-                                           settings_.sound_speed, settings_.cfl_number);
-    report.time_step = bounded_time_step(stable, time, settings_.dt_initial, settings_.dt_min,
-                                         report.time_step_clamped);
-    return report.time_step;
-  }
-
   void step_symplectic(const FluidModel& model, double time, StepReport& report) {
     const std::size_t count = state_.size();
     const std::int64_t n = static_cast<std::int64_t>(count);
-    const double dt = choose_time_step(compute_rates(model), time, report);
+    const double dt = choose_time_step(settings_, compute_rates(model), time, report);
     const float rho0 = model.equation_of_state.reference_density;
     start_position_ = state_.position;
     start_velocity_ = state_.velocity;
@@ -208,7 +201,7 @@ class OpenmpBackend final : public Backend {
   void step_verlet(const FluidModel& model, double time, std::uint64_t step_index,
                    StepReport& report) {
     const std::int64_t n = static_cast<std::int64_t>(state_.size());
-    const double dt = choose_time_step(compute_rates(model), time, report);
+    const double dt = choose_time_step(settings_, compute_rates(model), time, report);
     const float rho0 = model.equation_of_state.reference_density;
     const bool decoupling =
         (step_index + 1) % static_cast<std::uint64_t>(settings_.verlet_steps) == 0;
