@@ -38,4 +38,15 @@ void run_gnuplot(const std::string& script, const std::string& scratch_prefix) {
   }
 }
 
+void run_gnuplot_with_data(const std::string& script, const std::string& scratch_prefix,
+                           const std::string& data_path) {
+  try {
+    run_gnuplot(script, scratch_prefix);
+  } catch (...) {
+    std::remove(data_path.c_str());
+    throw;
+  }
+  std::remove(data_path.c_str());
+}
+
 }  // namespace scree::postproc

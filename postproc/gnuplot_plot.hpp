@@ -10,6 +10,10 @@ namespace scree::postproc {
 // message when gnuplot is missing or fails.
 void run_gnuplot(const std::string& script, const std::string& scratch_prefix);
 
+// run_gnuplot, then removes `data_path` (the data file the script plots), also when it fails.
+void run_gnuplot_with_data(const std::string& script, const std::string& scratch_prefix,
+                           const std::string& data_path);
+
 // Quotes a path for a gnuplot string literal.
 std::string gnuplot_quoted(const std::string& text);
 

@@ -151,13 +151,7 @@ void plot_piv_comparison(const std::string& png_path, const PivComparison& compa
          << "set title 'simulated - measured (same scale)'\nplot " << gnuplot_quoted(data_path)
          << " using 1:2:(($3-$5)*s):(($4-$6)*s) with vectors lc rgb '#8e44ad'\n"
          << "unset multiplot\n";
-  try {
-    run_gnuplot(script.str(), png_path);
-  } catch (...) {
-    std::remove(data_path.c_str());
-    throw;
-  }
-  std::remove(data_path.c_str());
+  run_gnuplot_with_data(script.str(), png_path, data_path);
 }
 
 }  // namespace scree::postproc

@@ -65,13 +65,7 @@ void plot_probe_series(const std::string& png_path, const ProbeSeries& series,
            << " with linespoints lw 2 pt 7 ps 0.4 lc rgb '#c0392b' title 'Scree'\n";
   }
   script << "unset multiplot\n";
-  try {
-    run_gnuplot(script.str(), png_path);
-  } catch (...) {
-    std::remove(data_path.c_str());
-    throw;
-  }
-  std::remove(data_path.c_str());
+  run_gnuplot_with_data(script.str(), png_path, data_path);
 }
 
 }  // namespace scree::postproc
