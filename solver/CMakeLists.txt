@@ -12,7 +12,8 @@ add_library(scree_io STATIC
   io/key_value_text.cpp
   io/case_parameters.cpp
   io/case_directory.cpp
-  io/body_table.cpp)
+  io/body_table.cpp
+  io/material_table.cpp)
 target_include_directories(scree_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(scree_io PUBLIC ZLIB::ZLIB)
 

@@ -30,6 +30,11 @@ void write_case_directory(const std::string& case_directory, const CaseData& dat
   } else {
     std::filesystem::remove(body_table_path(case_directory), error);  // a stale one would mislead
   }
+  if (data.materials) {
+    write_material_table(material_table_path(case_directory), *data.materials);
+  } else {
+    std::filesystem::remove(material_table_path(case_directory), error);
+  }
 }
 
 namespace {
@@ -88,6 +93,19 @@ CaseData read_case_directory(const std::string& case_directory) {
         " boundary; regenerate the case with scree-gencase");
   }
   check_body_particles(case_directory, data);
+  const std::string materials_path = material_table_path(case_directory);
+  if (std::filesystem::exists(materials_path)) {
+    data.materials = read_material_table(materials_path);
+    if (data.bodies) {
+      for (const BodyRecord& body : data.bodies->bodies) {
+        if (!data.materials->find(body.material))
+          throw std::runtime_error(
+              body_table_path(case_directory) + ": body " + std::to_string(body.index) + " ('" +
+              body.name + "') is made of '" + body.material + "', which " + materials_path +
+              " does not list; regenerate the case with scree-gencase");
+      }
+    }
+  }
   return data;
 }
 

@@ -3,6 +3,8 @@
 //   <case>/particles.bin    the initial particles, a frame file (fields id, kind, position,
 //                           velocity, density)
 //   <case>/bodies.txt       optional: the rigid bodies (solver/io/body_table.hpp)
+//   <case>/materials.txt    with bodies: their materials and the walls'
+//   (solver/io/material_table.hpp)
 #pragma once
 
 #include <optional>
@@ -11,6 +13,7 @@
 #include "solver/io/body_table.hpp"
 #include "solver/io/case_parameters.hpp"
 #include "solver/io/frame.hpp"
+#include "solver/io/material_table.hpp"
 
 namespace scree::io {
 
@@ -20,14 +23,17 @@ std::string case_particles_path(const std::string& case_directory);
 struct CaseData {
   CaseParameters parameters;
   Frame particles;
-  std::optional<BodyTable> bodies;  // bodies.txt; absent when the case has no bodies
+  std::optional<BodyTable> bodies;         // bodies.txt; absent when the case has no bodies
+  std::optional<MaterialTable> materials;  // materials.txt; written by gencase with bodies
 };
 
 // Creates the folder if needed and writes both files atomically.
 void write_case_directory(const std::string& case_directory, const CaseData& data);
-// Writes bodies.txt too when `bodies` is set, and removes a stale one when it is not.
+// Writes bodies.txt (materials.txt) too when `bodies` (`materials`) is set, and removes a stale
+// one when it is not.
 // Reads and checks both files (particle count and fields against the parameters) and bodies.txt
-// when present (its particle count per body against the body particles of particles.bin).
+// when present (its particle count per body against the body particles of particles.bin), and
+// materials.txt when present (every body's material must be in it).
 CaseData read_case_directory(const std::string& case_directory);
 
 }  // namespace scree::io
