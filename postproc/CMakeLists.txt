@@ -24,7 +24,11 @@ add_library(scree_postproc_core STATIC
   piv_field.cpp
   piv_files.cpp
   piv_comparison.cpp
-  piv_command.cpp)
+  piv_command.cpp
+  body_poses.cpp
+  body_trajectory.cpp
+  body_plot.cpp
+  bodies_command.cpp)
 target_include_directories(scree_postproc_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(scree_postproc_core PUBLIC scree_io scree_physics ${VTK_LIBRARIES})
 target_compile_options(scree_postproc_core PRIVATE -Wall -Wextra)

@@ -21,6 +21,7 @@ void print_usage(std::ostream& out) {
          "      --thickness T [--out DIR] [--case DIR] [--min-fill F] [--every N]\n"
          "  piv-compare SIMULATED MEASURED [--plot PNG] [--measured-length-scale K]\n"
          "      [--measured-velocity-scale K]\n"
+         "  bodies OUTPUT_DIR [--output DIR] [--case CASE_DIR] [--bodies 0,3,5] [--no-plot]\n"
          "Run a command with --help for details.\n";
 }
 
@@ -41,6 +42,7 @@ int main(int argc, char** argv) {
     if (command == "probe-compare") return scree::postproc::run_probe_compare_command(arguments);
     if (command == "piv") return scree::postproc::run_piv_command(arguments);
     if (command == "piv-compare") return scree::postproc::run_piv_compare_command(arguments);
+    if (command == "bodies") return scree::postproc::run_bodies_command(arguments);
     std::cerr << "scree-postproc: unknown command '" << command << "'\n";
     print_usage(std::cerr);
     return 2;

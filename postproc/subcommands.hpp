@@ -13,5 +13,6 @@ int run_probe_command(const std::vector<std::string>& arguments);
 int run_probe_compare_command(const std::vector<std::string>& arguments);
 int run_piv_command(const std::vector<std::string>& arguments);
 int run_piv_compare_command(const std::vector<std::string>& arguments);
+int run_bodies_command(const std::vector<std::string>& arguments);
 
 }  // namespace scree::postproc
