@@ -149,8 +149,8 @@ void encode_frame_into(const Frame& frame, ByteSink& writer) {
   }
   writer.put<std::uint32_t>(static_cast<std::uint32_t>(frame.fields.size()));
   for (const FrameField& field : frame.fields) {
-    const std::size_t expected =
-        frame.particle_count * field.components * field_type_bytes(field.type);
+    const std::uint64_t count = field.element_count(frame.particle_count);
+    const std::size_t expected = count * field.components * field_type_bytes(field.type);
     if (field.bytes.size() != expected) {
       throw std::invalid_argument("frame field '" + field.name + "' holds " +
                                   std::to_string(field.bytes.size()) + " bytes, expected " +
@@ -159,6 +159,7 @@ void encode_frame_into(const Frame& frame, ByteSink& writer) {
     writer.put_string(field.name);
     writer.put<std::uint32_t>(static_cast<std::uint32_t>(field.type));
     writer.put<std::uint32_t>(field.components);
+    writer.put<std::uint64_t>(count);
     writer.put<std::uint64_t>(field.bytes.size());
     writer.put_bytes(field.bytes.data(), field.bytes.size());
   }
@@ -241,9 +242,10 @@ Frame decode_frame(const std::vector<std::uint8_t>& bytes, const std::string& so
   ByteReader reader(bytes, body, source);
   for (std::size_t i = 0; i < sizeof(kFrameMagic); ++i) reader.get<char>();
   const auto version = reader.get<std::uint32_t>();
-  if (version != kFrameVersion) {
+  if (version < kOldestFrameVersion || version > kFrameVersion) {
     throw FrameError("frame file '" + source + "' has format version " + std::to_string(version) +
-                     "; this build reads version " + std::to_string(kFrameVersion));
+                     "; this build reads versions " + std::to_string(kOldestFrameVersion) + " to " +
+                     std::to_string(kFrameVersion));
   }
   Frame frame;
   frame.dimensions = reader.get<std::uint32_t>();
@@ -266,10 +268,16 @@ Frame decode_frame(const std::vector<std::uint8_t>& bytes, const std::string& so
       throw FrameError("frame file '" + source + "' field '" + field.name + "' has unknown type");
     }
     field.components = reader.get<std::uint32_t>();
+    std::uint64_t count = frame.particle_count;
+    if (version >= 2) count = reader.get<std::uint64_t>();
+    if (count != frame.particle_count) field.count = count;
     const auto size = reader.get<std::uint64_t>();
-    if (size != frame.particle_count * field.components * field_type_bytes(field.type)) {
+    // Checked without overflow: count * components * type size == size.
+    const std::uint64_t element_bytes =
+        static_cast<std::uint64_t>(field.components) * field_type_bytes(field.type);
+    if (element_bytes == 0 || size % element_bytes != 0 || size / element_bytes != count) {
       throw FrameError("frame file '" + source + "' field '" + field.name +
-                       "' size does not match its particle count");
+                       "' size does not match its element count");
     }
     reader.get_bytes(field.bytes, size);
     frame.fields.push_back(std::move(field));

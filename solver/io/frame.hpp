@@ -14,7 +14,8 @@ namespace scree::io {
 
 inline constexpr char kFrameMagic[8] = {'S', 'C', 'R', 'E', 'E', 'F', 'R', 'M'};
 inline constexpr char kFrameEndMagic[8] = {'S', 'C', 'R', 'E', 'E', 'E', 'N', 'D'};
-inline constexpr std::uint32_t kFrameVersion = 1;
+inline constexpr std::uint32_t kFrameVersion = 2;  // 2: per-field element counts (tables)
+inline constexpr std::uint32_t kOldestFrameVersion = 1;
 
 enum class FieldType : std::uint32_t { float32 = 1, float64 = 2, uint32 = 3, uint8 = 4 };
 
@@ -40,11 +41,21 @@ inline FieldType field_type_of<std::uint8_t>() {
   return FieldType::uint8;
 }
 
+// One value array. Particle fields hold one element (of `components` values) per particle; table
+// fields ("body.centre", "contact.partner", ...) hold `count` elements of their own (a frame
+// carries the rigid bodies' state beside the particles).
+inline constexpr std::uint64_t kPerParticle = ~std::uint64_t{0};
+
 struct FrameField {
   std::string name;
   FieldType type = FieldType::float32;
   std::uint32_t components = 1;
+  std::uint64_t count = kPerParticle;  // elements; kPerParticle: one per particle
   std::vector<std::uint8_t> bytes;
+
+  std::uint64_t element_count(std::uint64_t particle_count) const {
+    return count == kPerParticle ? particle_count : count;
+  }
 };
 
 // Error raised for a damaged, truncated or foreign frame file; the message names the file.
@@ -83,7 +94,26 @@ struct Frame {
     fields.push_back(std::move(added));
   }
 
-  // Copies a field out, checking type and component count.
+  // Adds a table field of `count` elements of `components` values.
+  template <class T>
+  void add_table_field(const std::string& name, std::uint32_t components, std::uint64_t count,
+                       const std::vector<T>& values) {
+    if (values.size() != count * components) {
+      throw std::invalid_argument("frame table field '" + name + "' has " +
+                                  std::to_string(values.size()) + " values, expected " +
+                                  std::to_string(count * components));
+    }
+    FrameField added;
+    added.name = name;
+    added.type = field_type_of<T>();
+    added.components = components;
+    added.count = count;
+    added.bytes.resize(values.size() * sizeof(T));
+    if (!values.empty()) std::memcpy(added.bytes.data(), values.data(), added.bytes.size());
+    fields.push_back(std::move(added));
+  }
+
+  // Copies a field out (particle or table field), checking type and component count.
   template <class T>
   std::vector<T> get_field(const std::string& name, std::uint32_t components) const {
     const FrameField& found = field(name);
@@ -92,7 +122,7 @@ struct Frame {
                        std::to_string(found.components) + ", expected " +
                        field_type_name(field_type_of<T>()) + " x" + std::to_string(components));
     }
-    std::vector<T> values(particle_count * components);
+    std::vector<T> values(found.element_count(particle_count) * components);
     if (!values.empty()) std::memcpy(values.data(), found.bytes.data(), found.bytes.size());
     return values;
   }

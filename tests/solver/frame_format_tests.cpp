@@ -65,3 +65,19 @@ TEST_CASE("the streamed file equals the encoded bytes, and a bad folder is named
   REQUIRE_THROWS_WITH(scree::io::write_frame("/nonexistent_scree_folder/frame.bin", sample_frame()),
                       Catch::Contains("/nonexistent_scree_folder/frame.bin"));
 }
+
+TEST_CASE("frame table fields keep their own element count", "[frame]") {
+  scree::io::Frame frame;
+  frame.particle_count = 3;
+  frame.add_field<float>("density", 1, {1000.0f, 1001.0f, 1002.0f});
+  frame.add_table_field<double>("body.centre", 3, 2, {1, 2, 3, 4, 5, 6});
+  frame.add_table_field<std::uint32_t>("contact.partner", 8, 0, {});
+  const auto bytes = scree::io::encode_frame(frame);
+  const scree::io::Frame read = scree::io::decode_frame(bytes, "tables");
+  CHECK(read.get_field<float>("density", 1).size() == 3);
+  const auto centres = read.get_field<double>("body.centre", 3);
+  REQUIRE(centres.size() == 6);
+  CHECK(centres[5] == 6.0);
+  CHECK(read.get_field<std::uint32_t>("contact.partner", 8).empty());
+  CHECK_THROWS(frame.add_table_field<double>("body.velocity", 3, 2, {1, 2}));
+}
