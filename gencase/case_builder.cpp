@@ -274,6 +274,9 @@ GeneratedCase build_case(const CaseDescription& description) {
     record.particle_count = body.keys.size();
     statistics.particles_per_mesh[body.mesh_index] = body.keys.size();
     body_total += body.keys.size();
+#if defined(SCREE_GENCASE_HAVE_GEOMETRY)
+    if (body.surface) result.body_surfaces.push_back({record.index, *body.surface});
+#endif
     bodies.bodies.push_back(record);
   }
 

@@ -23,6 +23,10 @@
 #include "gencase/mesh_shapes.hpp"
 #include "solver/io/case_directory.hpp"
 
+#if defined(SCREE_GENCASE_HAVE_GEOMETRY)
+#include "gencase/body_surfaces.hpp"
+#endif
+
 namespace scree::gencase {
 
 struct GenerationStatistics {
@@ -41,6 +45,10 @@ struct GenerationStatistics {
 struct GeneratedCase {
   io::CaseData data;
   GenerationStatistics statistics;
+#if defined(SCREE_GENCASE_HAVE_GEOMETRY)
+  // Every body's surface at t = 0, for <case>/body_surfaces.vtp (meshes and generated rocks).
+  std::vector<BodySurface> body_surfaces;
+#endif
 };
 
 // Throws GencaseError naming the element at fault (fluid outside the domain, no fluid, a mesh

@@ -24,6 +24,10 @@
 #if defined(SCREE_GENCASE_HAVE_POSTPROC)
 #include "gencase/case_preview.hpp"
 #endif
+#if defined(SCREE_GENCASE_HAVE_POSTPROC) && defined(SCREE_GENCASE_HAVE_GEOMETRY)
+#define SCREE_GENCASE_WRITES_BODY_SURFACES 1
+#include "gencase/body_surfaces.hpp"
+#endif
 
 #if defined(SCREE_GENCASE_HAVE_GEOMETRY)
 #include "gencase/rock_command.hpp"
@@ -145,6 +149,20 @@ int run_generate(const std::vector<std::string>& arguments) {
     }
     // Only now, with everything built and checked, is anything written.
     scree::io::write_case_directory(output_directory, generated.data);
+    // The bodies' surfaces for `scree-postproc vtk`, or no file (a stale one is removed).
+    bool surfaces_written = false;
+#if defined(SCREE_GENCASE_WRITES_BODY_SURFACES)
+    if (!generated.body_surfaces.empty()) {
+      scree::gencase::write_body_surfaces(scree::gencase::body_surfaces_path(output_directory),
+                                          generated.body_surfaces);
+      surfaces_written = true;
+    }
+#endif
+    if (!surfaces_written) {
+      std::error_code ignored;
+      std::filesystem::remove(std::filesystem::path(output_directory) / "body_surfaces.vtp",
+                              ignored);
+    }
     // The preview, or why there is none; a stale one from an earlier run is removed so that it
     // cannot be mistaken for this case.
     std::string preview_note = "not written (--no-preview)";

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <exception>
 #include <iterator>
+#include <memory>
 #include <sstream>
 
 #include "geometry/lattice.hpp"
@@ -211,6 +212,7 @@ MeshShape build(const MeshDescription& description, const io::CaseParameters& pa
     body.rotate_degrees = description.rotate_degrees;
     body.translate = description.translate;
     shape.body = body;
+    shape.surface = std::make_shared<const geometry::Mesh>(mesh);
   }
   return shape;
 }

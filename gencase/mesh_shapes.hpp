@@ -21,6 +21,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -29,6 +30,10 @@
 #include "gencase/lattice.hpp"
 #include "solver/io/body_table.hpp"
 #include "solver/io/case_parameters.hpp"
+
+namespace scree::geometry {
+struct Mesh;  // geometry/mesh.hpp; only held by pointer here
+}
 
 namespace scree::gencase {
 
@@ -49,6 +54,9 @@ struct MeshShape {
   // Bodies only: the body record (particle_count is set by the builder, which decides which
   // points become particles).
   std::optional<io::BodyRecord> body;
+  // Bodies only: the repaired, placed surface that was voxelized (world coordinates at t = 0),
+  // for <case>/body_surfaces.vtp (body_surfaces.hpp).
+  std::shared_ptr<const geometry::Mesh> surface;
 
   bool contains(const LatticeIndex& index) const {
     return std::binary_search(keys.begin(), keys.end(), pack_lattice_key(index));
