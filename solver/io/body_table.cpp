@@ -57,7 +57,10 @@ void parse_body_section(const std::map<std::string, KeyValueEntry>& entries, int
   if (known != entries.size()) {
     for (const auto& [key, entry] : entries) {
       bool is_known = false;
-      visit_body_record(body, [&](const std::string& name, auto&) { is_known |= name == key; });
+      // A named reference: lambdas capture structured bindings only from C++20 (clang refuses).
+      const std::string& entry_key = key;
+      visit_body_record(body,
+                        [&](const std::string& name, auto&) { is_known |= name == entry_key; });
       if (!is_known) fail_at(source, entry.line, "unknown key '" + key + "'");
     }
   }

@@ -55,7 +55,9 @@ void parse_section(const Section& section, const std::string& source, Record& re
   if (known == section.entries.size()) return;
   for (const auto& [key, entry] : section.entries) {
     bool is_known = false;
-    visit_all(record, [&](const std::string& name, auto&) { is_known |= name == key; });
+    // A named reference: lambdas capture structured bindings only from C++20 (clang refuses).
+    const std::string& entry_key = key;
+    visit_all(record, [&](const std::string& name, auto&) { is_known |= name == entry_key; });
     if (!is_known)
       fail_at(source, entry.line, "unknown key '" + key + "' in [" + section.title + "]");
   }
