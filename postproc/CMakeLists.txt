@@ -28,7 +28,8 @@ add_library(scree_postproc_core STATIC
   body_poses.cpp
   body_trajectory.cpp
   body_plot.cpp
-  bodies_command.cpp)
+  bodies_command.cpp
+  body_surface_frames.cpp)
 target_include_directories(scree_postproc_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(scree_postproc_core PUBLIC scree_io scree_physics ${VTK_LIBRARIES})
 target_compile_options(scree_postproc_core PRIVATE -Wall -Wextra)

@@ -15,14 +15,20 @@ int run_vtk_command(const std::vector<std::string>& arguments) {
                                      {"--every", 1},
                                      {"--compression", 1},
                                      {"--force", 0},
+                                     {"--case", 1},
+                                     {"--no-bodies", 0},
                                      {"--quiet", 0},
                                      {"--help", 0}});
   if (line.has("--help")) {
     std::cout << "scree-postproc vtk OUTPUT_DIR [--out DIR] [--types fluid,boundary,body]\n"
                  "    [--region xmin ymin zmin xmax ymax zmax] [--every N]\n"
-                 "    [--compression none|zlib|lz4] [--force] [--quiet]\n"
+                 "    [--compression none|zlib|lz4] [--force] [--quiet] [--case CASE_DIR]\n"
+                 "    [--no-bodies]\n"
                  "One .vtp per frame (appended raw binary) and particles.pvd in DIR\n"
-                 "(default OUTPUT_DIR/vtk). Frames whose .vtp is newer are kept unless --force.\n";
+                 "(default OUTPUT_DIR/vtk). Frames whose .vtp is newer are kept unless --force.\n"
+                 "With OUTPUT_DIR/body_poses.csv and CASE_DIR/body_surfaces.vtp (CASE_DIR found\n"
+                 "as for probe when not given) also bodies_NNNNNN.vtp and bodies.pvd: the bodies'\n"
+                 "surfaces moved by each frame's poses (--no-bodies: not).\n";
     return 0;
   }
   if (line.positional().size() != 1) {
@@ -52,6 +58,8 @@ int run_vtk_command(const std::vector<std::string>& arguments) {
   options.every = static_cast<std::uint64_t>(every);
   options.compression = parse_vtk_compression(line.text("--compression", "none"));
   options.force = line.has("--force");
+  options.case_directory = line.text("--case", "");
+  options.body_surfaces = !line.has("--no-bodies");
 
   const VtkConversionReport report =
       convert_frames_to_vtk(options, line.has("--quiet") ? nullptr : &std::cout);
@@ -62,7 +70,16 @@ int run_vtk_command(const std::vector<std::string>& arguments) {
   std::cout << "vtk: " << report.converted << " converted, " << report.up_to_date << " up to date, "
             << report.damaged.size() << " damaged, " << report.missing_names.size() << " missing; "
             << report.pvd_path << " lists " << report.collection_size << " frames\n";
-  return report.damaged.empty() && report.missing_names.empty() ? 0 : 1;
+  for (const std::string& problem : report.body_skipped)
+    std::cerr << "scree-postproc vtk: no body surfaces for " << problem << "\n";
+  if (!report.body_pvd_path.empty()) {
+    std::cout << "vtk: body surfaces for " << report.body_frames << " frames; "
+              << report.body_pvd_path << "\n";
+  } else if (options.body_surfaces && report.body_note.find("no body_poses.csv") != 0) {
+    std::cout << "vtk: " << report.body_note << "\n";
+  }
+  return report.damaged.empty() && report.missing_names.empty() && report.body_skipped.empty() ? 0
+                                                                                               : 1;
 }
 
 }  // namespace scree::postproc

@@ -7,6 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "postproc/body_poses.hpp"
+#include "postproc/body_surface_frames.hpp"
 #include "postproc/frame_series.hpp"
 #include "postproc/pvd_collection.hpp"
 #include "solver/io/atomic_file.hpp"
@@ -43,6 +45,40 @@ bool is_newer_or_same(const filesystem::path& output, const filesystem::path& in
   const auto input_time = filesystem::last_write_time(input, error);
   if (error) return false;
   return output_time >= input_time;
+}
+
+// The bodies' surfaces for the frames of the collection, when the run and its case have what
+// they need; otherwise a note says why not.
+void write_body_surfaces_for_frames(const VtkConversionOptions& options,
+                                    const filesystem::path& destination,
+                                    const std::vector<BodyFrameTime>& frames,
+                                    VtkConversionReport& report) {
+  const std::string poses_path = body_poses_path(options.output_directory);
+  if (!filesystem::exists(poses_path)) {
+    report.body_note = "no body_poses.csv in the run (no rigid bodies)";
+    return;
+  }
+  std::string case_directory;
+  try {
+    case_directory = find_case_directory(options.output_directory, options.case_directory);
+  } catch (const std::exception& error) {
+    if (!options.case_directory.empty()) throw;
+    report.body_note = std::string("no body surfaces: ") + error.what() + " (give --case)";
+    return;
+  }
+  const std::string surfaces_path = case_body_surfaces_path(case_directory);
+  if (!filesystem::exists(surfaces_path)) {
+    report.body_note = "no body surfaces: " + surfaces_path +
+                       " does not exist (rerun a current scree-gencase on the case XML)";
+    return;
+  }
+  const BodySurfaces surfaces = read_body_surfaces(surfaces_path);
+  const BodyPoseTable poses = read_body_poses(poses_path);
+  const BodySurfaceSeriesReport series =
+      write_body_surface_series(surfaces, poses, frames, destination.string(), options.compression);
+  report.body_frames = series.written;
+  report.body_skipped = series.skipped;
+  report.body_pvd_path = series.pvd_path;
 }
 
 }  // namespace
@@ -87,13 +123,18 @@ VtkConversionReport convert_frames_to_vtk(const VtkConversionOptions& options, s
   }
 
   std::vector<PvdEntry> collection;
+  std::vector<BodyFrameTime> collected_frames;  // index and time of each collection entry
+  const auto collect = [&](std::uint64_t index, double time, const std::string& name) {
+    collection.push_back({time, name});
+    collected_frames.push_back({index, time});
+  };
   for (const FrameEntry& frame_entry : frames) {
     const std::string vtp_name = vtp_file_name(options.base_name, frame_entry.index);
     const filesystem::path vtp_path = destination / vtp_name;
     const auto previous = previous_times.find(vtp_name);
     const bool have_previous = previous != previous_times.end() && filesystem::exists(vtp_path);
     if (!force && have_previous && is_newer_or_same(vtp_path, frame_entry.path)) {
-      collection.push_back({previous->second, vtp_name});
+      collect(frame_entry.index, previous->second, vtp_name);
       ++report.up_to_date;
       if (log) *log << frame_entry.file_name << ": " << vtp_name << " is up to date\n";
       continue;
@@ -105,7 +146,7 @@ VtkConversionReport convert_frames_to_vtk(const VtkConversionOptions& options, s
     } catch (const std::exception& failure) {
       // Damaged, truncated, vanished or foreign: name it, skip it, keep what it gave before.
       report.damaged.push_back(frame_entry.file_name + ": " + failure.what());
-      if (have_previous) collection.push_back({previous->second, vtp_name});
+      if (have_previous) collect(frame_entry.index, previous->second, vtp_name);
       if (log) {
         *log << frame_entry.file_name << ": skipped, " << failure.what()
              << (have_previous ? " (keeping the earlier " + vtp_name + ")" : std::string()) << "\n";
@@ -119,7 +160,7 @@ VtkConversionReport convert_frames_to_vtk(const VtkConversionOptions& options, s
     auto poly_data =
         make_particle_poly_data(particles, selection, keep_all, frame.time, frame.step);
     write_poly_data_atomically(vtp_path.string(), poly_data, options.compression);
-    collection.push_back({frame.time, vtp_name});
+    collect(frame_entry.index, frame.time, vtp_name);
     ++report.converted;
     if (log) {
       *log << frame_entry.file_name << " -> " << vtp_name << " (" << poly_data->GetNumberOfPoints()
@@ -129,6 +170,8 @@ VtkConversionReport convert_frames_to_vtk(const VtkConversionOptions& options, s
   write_pvd(report.pvd_path, collection);
   io::write_file_atomically(settings_path.string(), settings);
   report.collection_size = collection.size();
+  if (options.body_surfaces)
+    write_body_surfaces_for_frames(options, destination, collected_frames, report);
   return report;
 }
 

@@ -1,7 +1,8 @@
 // `scree-postproc vtk`: every frame of a solver output folder to one .vtp, plus a .pvd
 // collection with the physical times. Incremental: a .vtp newer than its frame (and written with
 // the same settings) is kept; a missing or damaged frame is named and skipped, and whatever was
-// converted from it before is kept in the collection.
+// converted from it before is kept in the collection. With body poses and surfaces, the bodies'
+// surfaces are written per frame too (bodies_NNNNNN.vtp, bodies.pvd).
 #pragma once
 
 #include <cstdint>
@@ -22,6 +23,10 @@ struct VtkConversionOptions {
   VtkCompression compression = VtkCompression::none;
   bool force = false;                   // convert even frames whose .vtp is up to date
   std::string base_name = "particles";  // particles_NNNNNN.vtp, particles.pvd
+  // Body surfaces (body_surface_frames.hpp): written when the run has body_poses.csv and the
+  // case (this folder, else found as find_case_directory does) has body_surfaces.vtp.
+  std::string case_directory;
+  bool body_surfaces = true;
 };
 
 struct VtkConversionReport {
@@ -31,6 +36,12 @@ struct VtkConversionReport {
   std::vector<std::string> missing_names;  // gaps in the frame numbering
   std::string pvd_path;
   std::uint64_t collection_size = 0;  // DataSet entries in the .pvd
+  // Body surfaces: bodies_NNNNNN.vtp written, frames skipped (no pose at their time) and why
+  // there are none when there are none.
+  std::uint64_t body_frames = 0;
+  std::vector<std::string> body_skipped;
+  std::string body_pvd_path;  // empty when none was written
+  std::string body_note;
 };
 
 // "particles_000042.vtp"
