@@ -18,6 +18,7 @@ endif()
 
 add_library(scree_gencase_core STATIC
   xml_attributes.cpp
+  materials_xml.cpp
   case_xml_reader.cpp
   lattice.cpp
   box_shapes.cpp
@@ -26,6 +27,10 @@ add_library(scree_gencase_core STATIC
   case_summary.cpp)
 target_include_directories(scree_gencase_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(scree_gencase_core PUBLIC scree_io scree_physics PRIVATE ${scree_tinyxml2})
+# The shipped materials library (materials/materials.xml of the source tree), used by a case
+# whose <materials> element names no file of its own (gencase/materials_xml.hpp).
+target_compile_definitions(scree_gencase_core PRIVATE
+  SCREE_MATERIALS_LIBRARY="${PROJECT_SOURCE_DIR}/materials/materials.xml")
 
 add_executable(scree-gencase main.cpp)
 target_link_libraries(scree-gencase PRIVATE scree_gencase_core)

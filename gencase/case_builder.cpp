@@ -440,7 +440,10 @@ GeneratedCase build_case(const CaseDescription& description) {
     densities.set(fluid_start + i, static_cast<float>(hydrostatic_density(p, box.max[2] - z)));
   }
 
-  if (!bodies.bodies.empty()) result.data.bodies = std::move(bodies);
+  if (!bodies.bodies.empty()) {
+    result.data.bodies = std::move(bodies);
+    result.data.materials = description.materials;  // materials.txt: the bodies' and the walls'
+  }
   result.data.parameters = p;
   return result;
 }

@@ -11,6 +11,7 @@
 
 #include "gencase/gencase_error.hpp"
 #include "solver/io/case_parameters.hpp"
+#include "solver/io/material_table.hpp"
 
 namespace scree::gencase {
 
@@ -67,9 +68,19 @@ struct MeshDescription {
   bool all_layers = false;  // layers="all" (boundary, side="inside"): the whole solid
   // Bodies only.
   std::string name;      // unique; defaults to the file's stem
-  std::string material;  // a name in the materials XML (stored; checked by the bodies issue)
-  double density = 0.0;  // kg/m^3
+  std::string material;  // a name in the materials XML (materials_xml.hpp)
+  double density = 0.0;  // kg/m^3; density="..." or, when absent, the material's Density
   BodyFill fill = BodyFill::solid;
+};
+
+// <materials file="materials.xml" walls="concrete"/> (optional): the materials XML (relative to
+// the case XML's folder; the shipped materials/materials.xml when absent) and what the fixed
+// walls are made of.
+struct MaterialsDescription {
+  SourceLocation location;  // the <materials> element, or the <case> element when absent
+  std::string file;         // as written; empty: the shipped library
+  std::string resolved_path;
+  std::string walls = "concrete";
 };
 
 struct CaseDescription {
@@ -86,6 +97,11 @@ struct CaseDescription {
 
   std::vector<BoxDescription> boxes;  // in file order
   std::vector<MeshDescription> meshes;
+
+  MaterialsDescription materials_source;
+  // With bodies: the materials used and the walls' (materials_xml.hpp, resolve_case_materials);
+  // every body density is resolved by then.
+  std::optional<io::MaterialTable> materials;
 };
 
 }  // namespace scree::gencase

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <vector>
 
+#include "gencase/materials_xml.hpp"
 #include "gencase/xml_attributes.hpp"
 
 namespace scree::gencase {
@@ -326,13 +327,11 @@ MeshDescription read_mesh(const XMLElement& element, const CaseDescription& desc
     require(is_valid_body_name(mesh.material), attributes,
             "material=\"" + mesh.material +
                 "\" must be a material name (letters, digits, '_', '-' or '.')");
-    if (!attributes.has("density")) {
-      attributes.fail(
-          "required attribute 'density' is missing; give the body's density in kg/m3, e.g. "
-          "density=\"2650\" (until the materials XML provides it)");
+    // Optional: the material's Density when absent (resolve_case_materials).
+    if (attributes.has("density")) {
+      mesh.density = *attributes.number("density");
+      require(mesh.density > 0, attributes, "density must be positive (kg/m3, 2650 for granite)");
     }
-    mesh.density = *attributes.number("density");
-    require(mesh.density > 0, attributes, "density must be positive (kg/m3, 2650 for granite)");
     const std::string fill = attributes.choice("fill", {"solid", "shell"}).value_or("solid");
     mesh.fill = fill == "shell" ? BodyFill::shell : BodyFill::solid;
     if (mesh.fill == BodyFill::shell) {
@@ -406,6 +405,30 @@ void read_geometry(const XMLElement& element, const ReadOptions& options,
                          "unknown element inside <geometry>; it holds <box> and <mesh>");
     }
   }
+}
+
+// <materials file="..." walls="..."/>: both optional (the shipped library; concrete walls).
+void read_materials(const XMLElement& element, CaseDescription& description) {
+  XmlAttributes attributes(element, description.source_file);
+  MaterialsDescription& materials = description.materials_source;
+  materials.location = attributes.location();
+  if (const auto file = attributes.take("file")) {
+    require(!file->empty(), attributes,
+            "file=\"\" is empty; give the materials XML's path or remove file= to use the "
+            "shipped library");
+    materials.file = *file;
+    const std::filesystem::path path(*file);
+    materials.resolved_path =
+        path.is_absolute()
+            ? *file
+            : (std::filesystem::path(description.source_file).parent_path() / path).string();
+  }
+  if (const auto walls = attributes.take("walls")) {
+    require(!walls->empty(), attributes, "walls=\"\" is empty; name the walls' material");
+    materials.walls = *walls;
+  }
+  attributes.finish();
+  require_no_children(element, description.source_file);
 }
 
 // <periodic x y z/>
@@ -504,10 +527,11 @@ CaseDescription read_document(const tinyxml2::XMLDocument& document, const std::
   std::map<std::string, const XMLElement*> sections;
   for (const XMLElement* child : child_elements(*root, source)) {
     const std::string name = to_lower(child->Name());
-    if (name != "constants" && name != "geometry" && name != "periodic" && name != "execution") {
+    if (name != "constants" && name != "materials" && name != "geometry" && name != "periodic" &&
+        name != "execution") {
       throw GencaseError(location_of(*child, source),
-                         "unknown element; <case> holds <constants>, <geometry>, <periodic> and "
-                         "<execution>");
+                         "unknown element; <case> holds <constants>, <materials>, <geometry>, "
+                         "<periodic> and <execution>");
     }
     if (sections.count(name)) {
       throw GencaseError(location_of(*child, source),
@@ -526,9 +550,12 @@ CaseDescription read_document(const tinyxml2::XMLDocument& document, const std::
   } else {
     description.constants_location = description.case_location;
   }
+  description.materials_source.location = description.case_location;
+  if (sections.count("materials")) read_materials(*sections["materials"], description);
   read_geometry(*sections["geometry"], options, description);
   if (sections.count("periodic")) read_periodic(*sections["periodic"], description);
   read_execution(*sections["execution"], description);
+  resolve_case_materials(description);  // with bodies: their materials and densities
   return description;
 }
 

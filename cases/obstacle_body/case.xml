@@ -5,6 +5,7 @@
      floor at x = 0.21 (scaled 1.5), held fixed by the solver until rigid bodies move. dp = 0.01 m. -->
 <case name="obstacle_body" dimensions="3">
   <constants gravity="0 0 -9.81" rhop0="1000" gamma="7" coefsound="20" hdp="2" cflnumber="0.2"/>
+  <materials walls="concrete"/>  <!-- the shipped materials/materials.xml -->
   <geometry dp="0.01" domain_min="-0.05 -0.05 -0.05" domain_max="0.55 0.3 0.4">
     <box role="boundary" min="0 0 0" max="0.5 0.25 0.3" open="top" layers="3"/>
     <box role="fluid" min="0 0 0" max="0.15 0.25 0.15"/>

@@ -458,7 +458,9 @@ TEST_CASE("mesh attributes are checked", "[gencase][mesh][errors]") {
   reader_error(R"(role="boundary" file="a.stl" units="inch")", "one of: m, cm, mm");
   reader_error(R"(file="a.stl" units="m")", "'role' is missing");
   reader_error(R"(role="body" file="a.stl" units="m" density="1000")", "'material' is missing");
-  reader_error(R"(role="body" file="a.stl" units="m" material="pvc")", "'density' is missing");
+  // density= is optional (the material's Density); an unknown material is refused by name.
+  reader_error(R"(role="body" file="a.stl" units="m" material="unobtainium")",
+               "material \"unobtainium\" is not in the materials file");
   reader_error(R"(role="body" file="a.stl" units="m" material="pvc" density="-1")",
                "density must be positive");
   reader_error(R"(role="body" file="a.stl" units="m" material="pvc" density="1" fill="shell")",

@@ -1,0 +1,8 @@
+# Debris fields and materials (issue 5): the materials XML and the shipped library, grain-size
+# curves, the portable random numbers, mass sampling against the reference curves, placement
+# without overlap (checked on the final particles), byte-for-byte reproducibility, and the
+# <debris> element through gencase.
+scree_add_test(NAME debris_tests LABELS unit
+  SOURCES
+    materials_xml_tests.cpp
+  LIBRARIES scree_gencase_core)
