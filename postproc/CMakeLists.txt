@@ -24,6 +24,7 @@ add_library(scree_postproc_core STATIC
   piv_field.cpp
   piv_files.cpp
   piv_comparison.cpp
+  piv_time_average.cpp
   piv_command.cpp
   body_poses.cpp
   body_trajectory.cpp

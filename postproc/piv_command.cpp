@@ -10,6 +10,7 @@
 #include "postproc/piv_comparison.hpp"
 #include "postproc/piv_field.hpp"
 #include "postproc/piv_files.hpp"
+#include "postproc/piv_time_average.hpp"
 #include "postproc/pvd_collection.hpp"
 #include "postproc/subcommands.hpp"
 #include "solver/io/case_directory.hpp"
@@ -45,17 +46,21 @@ int run_piv_command(const std::vector<std::string>& arguments) {
                                      {"--every", 1},
                                      {"--compression", 1},
                                      {"--name", 1},
+                                     {"--interframe-time", 1},
                                      {"--help", 0}});
   if (line.has("--help")) {
     std::cout
         << "scree-postproc piv OUTPUT_DIR --origin x y z --axis1 x y z --axis2 x y z\n"
            "    --window W --spacing S --thickness T [--min-fill F] [--out DIR] [--case DIR]\n"
-           "    [--every N] [--compression none|zlib|lz4] [--name BASE]\n"
+           "    [--every N] [--compression none|zlib|lz4] [--name BASE] [--interframe-time DT]\n"
            "A PIV-like field on the plane origin + a axis1 + b axis2 (a, b in [0, 1]): windows of\n"
            "side W every S, light sheet of thickness T, velocity kernel-weighted and\n"
            "Shepard-normalised over each window, masked where the fluid fraction < F (0.5).\n"
            "Per frame in DIR (default OUTPUT_DIR/piv): BASE_NNNNNN.vti, .txt (OpenPIV x y u v\n"
-           "flags mask), .csv (PIVlab x, y, u, v, vector type, vorticity); BASE.pvd.\n";
+           "flags mask), .csv (PIVlab x, y, u, v, vector type, vorticity); BASE.pvd.\n"
+           "--interframe-time DT: the field at frame time t is the trapezoidal time average of\n"
+           "the frames in [t, t + DT] (velocity, fluid fraction; valid only where valid in all;\n"
+           "vorticity from the averaged field); frames with t + DT past the last are left out.\n";
     return 0;
   }
   if (line.positional().size() != 1) throw std::invalid_argument("give exactly one OUTPUT_DIR");
@@ -81,8 +86,16 @@ int run_piv_command(const std::vector<std::string>& arguments) {
                                                 : std::filesystem::path(output_directory) / "piv";
   std::filesystem::create_directories(destination);
 
+  const double interframe_time = line.number("--interframe-time", 0.0);
+  const bool average = line.has("--interframe-time");
+  if (average && !(interframe_time > 0.0))
+    throw std::invalid_argument(
+        "--interframe-time: give the PIV inter-frame time in seconds (> 0)");
+
+  // Every frame's own field first (the averages need the frames after each one).
   const FrameSeries series = list_frames(output_directory);
-  std::vector<PvdEntry> collection;
+  std::vector<FrameEntry> entries;
+  std::vector<PivField> fields;
   int skipped = 0;
   for (const FrameEntry& entry :
        every_nth_frame(series.frames, static_cast<std::uint64_t>(every))) {
@@ -97,16 +110,50 @@ int run_piv_command(const std::vector<std::string>& arguments) {
       continue;
     }
     const ParticleView particles = make_particle_view(frame, entry.path);
-    const PivField field = extract_piv_field(particles, parameters, plane, frame.time);
+    fields.push_back(extract_piv_field(particles, parameters, plane, frame.time));
+    entries.push_back(entry);
+  }
+
+  std::vector<InterframeInterval> intervals;
+  if (average) {
+    std::vector<double> times;
+    for (const PivField& field : fields) times.push_back(field.time);
+    intervals = interframe_intervals(times, interframe_time);
+  }
+  std::vector<PvdEntry> collection;
+  std::size_t left_out = 0;
+  for (std::size_t k = 0; k < fields.size(); ++k) {
+    const FrameEntry& entry = entries[k];
+    PivField field = fields[k];
+    std::string averaged_note;
+    if (average) {
+      const InterframeInterval& interval = intervals[k];
+      if (!interval.complete) {
+        ++left_out;
+        continue;
+      }
+      std::vector<const PivField*> group;
+      for (std::size_t j = interval.first; j <= interval.last; ++j) group.push_back(&fields[j]);
+      field = average_piv_fields(group);
+      averaged_note = ", average of " + std::to_string(group.size()) + " frames";
+    }
     const std::string vti_name = indexed_name(base, entry.index, ".vti");
     write_piv_vti((destination / vti_name).string(), field, compression);
     write_openpiv_text((destination / indexed_name(base, entry.index, ".txt")).string(), field);
     write_pivlab_csv((destination / indexed_name(base, entry.index, ".csv")).string(), field);
-    collection.push_back({frame.time, vti_name});
+    collection.push_back({field.time, vti_name});
     std::size_t valid = 0;
     for (std::uint8_t flag : field.valid) valid += flag;
     std::cout << entry.file_name << " -> " << vti_name << " (" << field.columns << " x "
-              << field.rows << " windows, " << valid << " valid)\n";
+              << field.rows << " windows, " << valid << " valid" << averaged_note << ")\n";
+  }
+  if (average && left_out > 0) {
+    std::cout << "piv: " << left_out << " frames within --interframe-time " << interframe_time
+              << " s of the run's end left out (no frame at t + DT)\n";
+  }
+  if (average && !fields.empty() && fields.size() > 1 && intervals.front().last == 0) {
+    std::cout << "piv: note: --interframe-time " << interframe_time
+              << " s is shorter than the frame interval: each field is one frame\n";
   }
   write_pvd((destination / (base + ".pvd")).string(), collection);
   std::cout << "piv: " << collection.size() << " frames -> "

@@ -1,7 +1,8 @@
 # postproc tests: VTK output read back with VTK's readers, damaged frames, probes, PIV, bodies.
 if(TARGET scree_postproc_core)
   set(scree_postproc_test_sources
-    test_frames.cpp vtk_conversion_tests.cpp probe_tests.cpp piv_tests.cpp body_tests.cpp)
+    test_frames.cpp vtk_conversion_tests.cpp probe_tests.cpp piv_tests.cpp body_tests.cpp
+    piv_interframe_tests.cpp)
   set(scree_postproc_test_libraries scree_postproc_core)
   # The body surfaces test writes its input with gencase's writer (needs geometry's mesh type).
   if(TARGET scree_geometry AND TARGET scree_gencase_core)
