@@ -26,6 +26,20 @@ if(SCREE_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# libFuzzer targets (tests/fuzz, docs/reliability.md): clang only; everything is instrumented for
+# coverage and checked by ASan and UBSan. Configure with -DSCREE_WITH_GEOMETRY=OFF
+# -DSCREE_WITH_POSTPROC=OFF -DSCREE_WITH_CUDA=OFF -DSCREE_TEST_DIRECTORIES=fuzz (scripts/fuzz.sh).
+option(SCREE_FUZZ "Build the libFuzzer targets of tests/fuzz (clang)" OFF)
+if(SCREE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "SCREE_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++ "
+                        "-DCMAKE_C_COMPILER=clang); libFuzzer is part of clang")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 if(SCREE_SOLVER_ONLY)
   set(SCREE_WITH_GEOMETRY OFF)
   set(SCREE_WITH_POSTPROC OFF)
