@@ -112,7 +112,8 @@ class ByteReader {
 
  private:
   void require(std::size_t size) const {
-    if (position_ + size > end_) {
+    // Not position_ + size > end_: a size near 2^64 from a damaged file would wrap around.
+    if (size > end_ - position_) {
       throw FrameError("frame file '" + source_ +
                        "' is truncated (ends inside its header or data); it cannot be used");
     }

@@ -87,7 +87,7 @@ if(SCREE_FUZZ)
   file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/fuzz_targets.txt "${scree_fuzz_target_list}\n")
 else()
   scree_add_test(NAME fuzz_corpus_tests LABELS unit
-    SOURCES fuzz_corpus_tests.cpp ${scree_fuzz_sources}
+    SOURCES fuzz_corpus_tests.cpp fuzz_regression_tests.cpp ${scree_fuzz_sources}
     LIBRARIES ${scree_fuzz_libraries}
     TIMEOUT 300)
   target_compile_definitions(fuzz_corpus_tests PRIVATE
