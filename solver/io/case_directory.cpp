@@ -75,9 +75,21 @@ CaseData read_case_directory(const std::string& case_directory) {
     throw std::runtime_error("case folder '" + case_directory +
                              "' does not exist; create it with scree-gencase");
   }
+  for (const std::string& path :
+       {case_parameters_path(case_directory), case_particles_path(case_directory)}) {
+    if (!std::filesystem::is_regular_file(path)) {
+      throw std::runtime_error("case folder '" + case_directory + "' has no " +
+                               std::filesystem::path(path).filename().string() + " (" + path +
+                               "); regenerate the case with scree-gencase");
+    }
+  }
   CaseData data;
   data.parameters = read_case_parameters(case_parameters_path(case_directory));
-  data.particles = read_frame(case_particles_path(case_directory));
+  try {
+    data.particles = read_frame(case_particles_path(case_directory));
+  } catch (const FrameError& error) {
+    throw FrameError(std::string(error.what()) + "; regenerate the case with scree-gencase");
+  }
   for (const char* name : {"id", "kind", "position", "velocity", "density"}) {
     if (!data.particles.has_field(name)) {
       throw std::runtime_error(case_particles_path(case_directory) + ": missing field '" + name +

@@ -46,7 +46,11 @@ void parse_numbers(const KeyValueEntry& entry, std::array<double, N>& values,
 }  // namespace
 
 void fail_at(const std::string& source, int line, const std::string& message) {
-  throw std::invalid_argument(source + ":" + std::to_string(line) + ": " + message +
+  // A binary file's bytes are shown as '?': a NUL would cut the message short when printed.
+  std::string printable = message;
+  for (char& c : printable)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+  throw std::invalid_argument(source + ":" + std::to_string(line) + ": " + printable +
                               "; regenerate the case with scree-gencase");
 }
 
