@@ -6,6 +6,7 @@
 
 #include <array>
 #include <assimp/Importer.hpp>
+#include <cmath>
 #include <cstdint>
 #include <fstream>
 #include <map>
@@ -81,6 +82,12 @@ ImportedMesh import_mesh(const std::string& path, const ImportOptions& options) 
     auto global_index = [&](unsigned int local) {
       if (local_to_global[local] >= 0) return local_to_global[local];
       const aiVector3D& v = source->mVertices[local];
+      // A NaN corner would reach CGAL as a silently "open" surface; name it instead.
+      if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z)) {
+        throw import_error(path,
+                           "a vertex has a coordinate that is not a finite number (NaN or "
+                           "infinity); fix that vertex or export the mesh again");
+      }
       const std::array<float, 3> key{v.x, v.y, v.z};
       auto [entry, inserted] =
           vertex_index.emplace(key, static_cast<int>(result.mesh.vertices.size()));
