@@ -19,12 +19,14 @@ endif()
 add_library(scree_gencase_core STATIC
   xml_attributes.cpp
   materials_xml.cpp
+  debris_xml.cpp
   case_xml_reader.cpp
   lattice.cpp
   box_shapes.cpp
   parameter_resolution.cpp
   case_builder.cpp
-  case_summary.cpp)
+  case_summary.cpp
+  debris_report.cpp)
 target_include_directories(scree_gencase_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(scree_gencase_core PUBLIC scree_io scree_physics PRIVATE ${scree_tinyxml2})
 # The shipped materials library (materials/materials.xml of the source tree), used by a case
@@ -40,7 +42,7 @@ if(TARGET scree_geometry)
   # PUBLIC: the executable and the tests see it too.
   target_compile_definitions(scree_gencase_core PUBLIC SCREE_GENCASE_HAVE_GEOMETRY=1)
   target_link_libraries(scree_gencase_core PUBLIC scree_geometry)
-  target_sources(scree_gencase_core PRIVATE mesh_shapes.cpp rock_command.cpp)
+  target_sources(scree_gencase_core PRIVATE mesh_shapes.cpp rock_command.cpp debris_field.cpp)
   message(STATUS "Scree: gencase with geometry (meshes, check)")
 else()
   message(STATUS "Scree: gencase without geometry (boxes only; `check` unavailable)")

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <iterator>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -14,6 +15,10 @@
 #include "gencase/mesh_shapes.hpp"
 #include "gencase/parameter_resolution.hpp"
 #include "solver/physics/particle_kind.hpp"
+
+#if defined(SCREE_GENCASE_HAVE_GEOMETRY)
+#include "gencase/debris_field.hpp"
+#endif
 
 namespace scree::gencase {
 
@@ -243,6 +248,47 @@ GeneratedCase build_case(const CaseDescription& description) {
                              "one of them");
     }
   }
+  // Debris fields (debris_field.hpp): rocks kept clear of walls, mesh bodies, voids and the
+  // rocks of earlier fields; their bodies follow the mesh bodies.
+  std::vector<std::uint64_t> debris_keys;  // every rock point of every field, sorted
+#if defined(SCREE_GENCASE_HAVE_GEOMETRY)
+  std::vector<DebrisField> debris_fields;
+  std::uint32_t debris_body_count = 0;
+  for (const DebrisDescription& debris : description.debris) {
+    const auto blocked = [&](const LatticeIndex& index) {
+      for (int axis = 0; axis < 3; ++axis)
+        if (!index_fits_key(index[axis])) return true;
+      const std::uint64_t key = pack_lattice_key(index);
+      if (std::binary_search(boundary_keys.begin(), boundary_keys.end(), key) ||
+          std::binary_search(debris_keys.begin(), debris_keys.end(), key))
+        return true;
+      for (const MeshShape& body : body_meshes)
+        if (body.contains_key(key)) return true;
+      for (const IndexedShape& void_shape : void_shapes)
+        if (void_shape.shape.contains(index)) return true;
+      for (const MeshShape& void_mesh : void_meshes)
+        if (void_mesh.contains_key(key)) return true;
+      return false;
+    };
+    debris_fields.push_back(build_debris_field(
+        debris, p, blocked, static_cast<std::uint32_t>(body_meshes.size()) + debris_body_count));
+    debris_body_count += static_cast<std::uint32_t>(debris_fields.back().rocks.size());
+    if (body_meshes.size() + debris_body_count > kMaximumBodyCount) {
+      throw GencaseError(debris.location, "more than " + std::to_string(kMaximumBodyCount) +
+                                              " bodies; the particle kind holds a 24-bit body "
+                                              "index");
+    }
+    std::vector<std::uint64_t> field_keys;
+    for (const DebrisRock& rock : debris_fields.back().rocks)
+      field_keys.insert(field_keys.end(), rock.keys.begin(), rock.keys.end());
+    std::sort(field_keys.begin(), field_keys.end());
+    std::vector<std::uint64_t> merged_keys;
+    merged_keys.reserve(debris_keys.size() + field_keys.size());
+    std::merge(debris_keys.begin(), debris_keys.end(), field_keys.begin(), field_keys.end(),
+               std::back_inserter(merged_keys));
+    debris_keys.swap(merged_keys);
+  }
+#endif
   io::BodyTable bodies;
   std::uint64_t body_total = 0;
   for (std::size_t b = 0; b < body_meshes.size(); ++b) {
@@ -279,6 +325,19 @@ GeneratedCase build_case(const CaseDescription& description) {
 #endif
     bodies.bodies.push_back(record);
   }
+#if defined(SCREE_GENCASE_HAVE_GEOMETRY)
+  for (DebrisField& field : debris_fields) {
+    for (DebrisRock& rock : field.rocks) {
+      for (const std::uint64_t key : rock.keys)
+        domain.require_inside(unpack_lattice_key(key), field.report.location, ShapeRole::body,
+                              "debris region");
+      body_total += rock.keys.size();
+      result.body_surfaces.push_back({rock.record.index, std::move(rock.surface)});
+      bodies.bodies.push_back(std::move(rock.record));
+    }
+    statistics.debris.push_back(std::move(field.report));
+  }
+#endif
 
   // Fluid particles, with the fluid shape each came from (for its density): boundary and bodies
   // win over fluid, void removes fluid.
@@ -290,6 +349,10 @@ GeneratedCase build_case(const CaseDescription& description) {
     }
     for (const MeshShape& body : body_meshes) {
       if (!body.contains_key(key)) continue;
+      ++statistics.fluid_removed_by_body;
+      return false;
+    }
+    if (std::binary_search(debris_keys.begin(), debris_keys.end(), key)) {
       ++statistics.fluid_removed_by_body;
       return false;
     }
@@ -404,6 +467,16 @@ GeneratedCase build_case(const CaseDescription& description) {
       for (std::size_t k = 0; k < body_meshes[b].keys.size(); ++k)
         kinds.set(particle++, make_particle_kind(ParticleType::body, b));
     }
+#if defined(SCREE_GENCASE_HAVE_GEOMETRY)
+    std::uint32_t b = static_cast<std::uint32_t>(body_meshes.size());
+    for (const DebrisField& field : debris_fields) {
+      for (const DebrisRock& rock : field.rocks) {
+        for (std::size_t k = 0; k < rock.keys.size(); ++k)
+          kinds.set(particle++, make_particle_kind(ParticleType::body, b));
+        ++b;
+      }
+    }
+#endif
   }
   for (std::uint64_t i = fluid_start; i < total; ++i)
     kinds.set(i, make_particle_kind(ParticleType::fluid));
@@ -421,6 +494,11 @@ GeneratedCase build_case(const CaseDescription& description) {
     std::uint64_t particle = boundary_total;
     for (const MeshShape& body : body_meshes)
       for (const std::uint64_t key : body.keys) store_position(particle++, key);
+#if defined(SCREE_GENCASE_HAVE_GEOMETRY)
+    for (const DebrisField& field : debris_fields)
+      for (const DebrisRock& rock : field.rocks)
+        for (const std::uint64_t key : rock.keys) store_position(particle++, key);
+#endif
   }
   for (std::uint64_t i = 0; i < fluid_points.size(); ++i)
     store_position(fluid_start + i, fluid_points[i].first);

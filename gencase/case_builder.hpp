@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "gencase/case_description.hpp"
+#include "gencase/debris_report.hpp"
 #include "gencase/mesh_shapes.hpp"
 #include "solver/io/case_directory.hpp"
 
@@ -39,7 +40,8 @@ struct GenerationStatistics {
   // Per box and per mesh of the file: the particles it placed (void: the fluid points it removed).
   std::vector<std::uint64_t> particles_per_box;
   std::vector<std::uint64_t> particles_per_mesh;
-  std::vector<MeshSummary> meshes;  // per mesh of the file: repairs, volume, size warning
+  std::vector<MeshSummary> meshes;   // per mesh of the file: repairs, volume, size warning
+  std::vector<DebrisReport> debris;  // per <debris> of the file (debris_report.hpp)
 };
 
 struct GeneratedCase {

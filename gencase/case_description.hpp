@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
@@ -73,6 +74,44 @@ struct MeshDescription {
   BodyFill fill = BodyFill::solid;
 };
 
+// <debris .../>: a field of rigid rocks drawn from a grain-size curve and placed without overlap
+// in a region (gencase/debris_xml.hpp documents the element, debris_field.hpp the method).
+enum class DebrisCurveKind { table, fuller, rosin_rammler };
+enum class DebrisAmountKind { volume, mass, fraction };
+
+struct DebrisDescription {
+  SourceLocation location;
+  std::string name = "debris";  // body names are name_00000, ...; unique among fields
+  DebrisCurveKind curve = DebrisCurveKind::table;
+  std::string curve_file;           // table: as written
+  std::string resolved_curve_file;  // table: the file to open
+  double d_min = 0, d_max = 0;      // fuller, rosin_rammler: m
+  double d63 = 0;                   // rosin_rammler: m
+  double exponent = 0.5;            // fuller n (0.5), rosin_rammler n
+  int sieve_count = 13;             // fuller, rosin_rammler: tabulation
+  bool sphere_size = false;         // size="sphere": equivalent-sphere diameter; else sieve
+  DebrisAmountKind amount = DebrisAmountKind::volume;
+  double amount_value = 0;  // m^3 of solid, kg, or the solid fraction of the region
+  // Region: a box, or a closed mesh (file relative to the case XML's folder).
+  std::array<double, 3> region_min = {0, 0, 0};
+  std::array<double, 3> region_max = {0, 0, 0};
+  std::string region_file, resolved_region_file, region_units = "m";
+  // Shapes: procedural rocks (shape_count of them), or scans (files; folders give their
+  // .stl/.obj/.ply files in name order).
+  bool procedural = true;
+  int shape_count = 8;
+  double elongation = 0.7, flatness = 0.7, roughness = 0.15;
+  int subdivisions = 3;
+  std::vector<std::string> shape_files;  // resolved paths
+  std::string shape_units = "m";
+  std::string material;
+  double density = 0;  // 0: the material's Density
+  double min_size_dp = 4;
+  std::uint64_t seed = 1;
+  int attempts = 1000;
+  int clearance = 1;  // empty lattice layers between a rock and anything else
+};
+
 // <materials file="materials.xml" walls="concrete"/> (optional): the materials XML (relative to
 // the case XML's folder; the shipped materials/materials.xml when absent) and what the fixed
 // walls are made of.
@@ -97,6 +136,7 @@ struct CaseDescription {
 
   std::vector<BoxDescription> boxes;  // in file order
   std::vector<MeshDescription> meshes;
+  std::vector<DebrisDescription> debris;  // bodies after the mesh bodies, in file order
 
   MaterialsDescription materials_source;
   // With bodies: the materials used and the walls' (materials_xml.hpp, resolve_case_materials);

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <vector>
 
+#include "gencase/debris_xml.hpp"
 #include "gencase/materials_xml.hpp"
 #include "gencase/xml_attributes.hpp"
 
@@ -400,9 +401,19 @@ void read_geometry(const XMLElement& element, const ReadOptions& options,
                                                 "; give each body a unique name=\"...\"");
         }
       }
+    } else if (name == "debris") {
+      description.debris.push_back(read_debris(*child, description));
+      const DebrisDescription& debris = description.debris.back();
+      for (std::size_t i = 0; i + 1 < description.debris.size(); ++i) {
+        if (description.debris[i].name != debris.name) continue;
+        throw GencaseError(debris.location, "debris name \"" + debris.name +
+                                                "\" is already used at line " +
+                                                std::to_string(description.debris[i].location.line) +
+                                                "; give each <debris> a unique name=\"...\"");
+      }
     } else {
       throw GencaseError(location_of(*child, description.source_file),
-                         "unknown element inside <geometry>; it holds <box> and <mesh>");
+                         "unknown element inside <geometry>; it holds <box>, <mesh> and <debris>");
     }
   }
 }

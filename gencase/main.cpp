@@ -18,6 +18,7 @@
 #include "gencase/case_builder.hpp"
 #include "gencase/case_summary.hpp"
 #include "gencase/case_xml_reader.hpp"
+#include "gencase/debris_report.hpp"
 #include "gencase/xml_attributes.hpp"
 #include "solver/io/case_directory.hpp"
 
@@ -147,8 +148,14 @@ int run_generate(const std::vector<std::string>& arguments) {
                   << scree::gencase::describe_location(description.meshes[i].location) << warning
                   << "\n";
     }
+    for (const scree::gencase::DebrisReport& debris : generated.statistics.debris)
+      for (const std::string& warning : scree::gencase::debris_warnings(debris))
+        std::cerr << "scree-gencase: warning: " << warning << "\n";
     // Only now, with everything built and checked, is anything written.
     scree::io::write_case_directory(output_directory, generated.data);
+    // Debris fields: rock tables, curves, shapes, PNG (stale ones removed).
+    const std::vector<std::string> debris_notes =
+        scree::gencase::write_debris_outputs(output_directory, generated.statistics.debris);
     // The bodies' surfaces for `scree-postproc vtk`, or no file (a stale one is removed).
     bool surfaces_written = false;
 #if defined(SCREE_GENCASE_WRITES_BODY_SURFACES)
@@ -186,6 +193,10 @@ int run_generate(const std::vector<std::string>& arguments) {
     };
     if (!quiet) {
       scree::gencase::print_case_summary(std::cout, description, generated);
+      for (const scree::gencase::DebrisReport& debris : generated.statistics.debris)
+        scree::gencase::print_debris_summary(std::cout, debris);
+      for (const std::string& note : debris_notes)
+        std::cout << "  debris note       " << note << "\n";
       std::cout << "  written           " << output_directory << " (built in "
                 << seconds(start, built) << " s, written in " << seconds(built, written) << " s)\n"
                 << "  preview           " << preview_note << "\n";

@@ -339,7 +339,7 @@ void resolve_case_materials(CaseDescription& description) {
   std::vector<MeshDescription*> bodies;
   for (MeshDescription& mesh : description.meshes)
     if (mesh.role == ShapeRole::body) bodies.push_back(&mesh);
-  if (bodies.empty()) return;
+  if (bodies.empty() && description.debris.empty()) return;
   const MaterialsDescription& source = description.materials_source;
   const MaterialLibrary library =
       read_materials_xml(source.file.empty() ? shipped_materials_path() : source.resolved_path);
@@ -349,6 +349,12 @@ void resolve_case_materials(CaseDescription& description) {
         require_material(library, body->material, body->location, "body '" + body->name + "':");
     if (body->density <= 0) body->density = material.density;
     used.push_back(body->material);
+  }
+  for (DebrisDescription& debris : description.debris) {
+    const io::MaterialRecord& material = require_material(library, debris.material, debris.location,
+                                                          "debris '" + debris.name + "':");
+    if (debris.density <= 0) debris.density = material.density;
+    used.push_back(debris.material);
   }
   require_material(library, source.walls, source.location, "walls=\"" + source.walls + "\":");
   description.materials = select_materials(library, used, source.walls);

@@ -23,7 +23,13 @@ add_library(scree_geometry STATIC
   mesh_curvature.cpp
   voxelize.cpp
   lattice_mass_properties.cpp
-  check_report.cpp)
+  check_report.cpp
+  # Debris fields (issue 5): no CGAL/OpenVDB/assimp headers in these.
+  grain_size_curve.cpp
+  debris_shapes.cpp
+  debris_sampling.cpp
+  debris_rasterize.cpp
+  debris_placement.cpp)
 target_include_directories(scree_geometry PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(scree_geometry
   PUBLIC Eigen3::Eigen
