@@ -496,6 +496,13 @@ void read_execution(const XMLElement& element, CaseDescription& description) {
   require(p.dt_min_max_steps >= 1, a, "DtMinMaxSteps must be at least 1 (100 is usual)");
   if (const auto divisions = a.integer("CellDivisions")) p.cell_divisions = *divisions;
   require(p.cell_divisions == 1 || p.cell_divisions == 2, a, "CellDivisions must be 1 or 2");
+  if (const auto algorithm = a.take("RigidAlgorithm")) p.rigid_algorithm = *algorithm;
+  require(p.rigid_algorithm == "fixed" || p.rigid_algorithm == "sph" || p.rigid_algorithm == "dem",
+          a, "RigidAlgorithm must be fixed (bodies held), sph (moved by the fluid) or dem (fluid "
+             "and contacts)");
+  if (const auto substeps = a.integer("RigidSubstepsMax")) p.rigid_substeps_max = *substeps;
+  require(p.rigid_substeps_max >= 1, a,
+          "RigidSubstepsMax must be at least 1 (1: the contact time step bounds the fluid's)");
   a.finish();
   require_no_children(element, description.source_file);
 }

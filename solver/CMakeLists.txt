@@ -17,12 +17,21 @@ add_library(scree_io STATIC
 target_include_directories(scree_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(scree_io PUBLIC ZLIB::ZLIB)
 
+# Rigid bodies on the host: body table, materials and contact pairs, wall normals, restitution
+# calibration (no CUDA, no heavy libraries).
+add_library(scree_bodies STATIC
+  bodies/body_system.cpp
+  bodies/restitution_damping.cpp
+  bodies/wall_normals.cpp)
+target_link_libraries(scree_bodies PUBLIC scree_physics scree_io OpenMP::OpenMP_CXX)
+
 # Neighbour search helpers and the CPU (OpenMP) backend.
 add_library(scree_cpu_backend STATIC
   neighbors/counting_sort.cpp
   backend/solver_settings.cpp
-  backend/openmp/openmp_backend.cpp)
-target_link_libraries(scree_cpu_backend PUBLIC scree_physics scree_io OpenMP::OpenMP_CXX)
+  backend/openmp/openmp_backend.cpp
+  backend/openmp/openmp_rigid_bodies.cpp)
+target_link_libraries(scree_cpu_backend PUBLIC scree_physics scree_io scree_bodies OpenMP::OpenMP_CXX)
 target_compile_options(scree_cpu_backend PRIVATE $<$<COMPILE_LANGUAGE:CXX>:-O3 -march=x86-64-v3 -ffp-contract=off>)
 
 # The solver application (time loop, frames, run.json) as a library for tests, plus the binary.
@@ -30,6 +39,7 @@ add_library(scree_solver_app STATIC
   app/run_options.cpp
   app/run_summary.cpp
   app/state_frames.cpp
+  app/body_pose_log.cpp
   app/simulation_run.cpp
   backend/backend_factory.cpp)
 target_link_libraries(scree_solver_app PUBLIC scree_cpu_backend)

@@ -14,10 +14,12 @@
 #include <ostream>
 #include <sstream>
 
+#include "solver/app/body_pose_log.hpp"
 #include "solver/app/run_summary.hpp"
 #include "solver/app/state_frames.hpp"
 #include "solver/backend/backend.hpp"
 #include "solver/backend/backend_factory.hpp"
+#include "solver/bodies/body_system.hpp"
 #include "solver/io/atomic_file.hpp"
 #include "solver/io/case_directory.hpp"
 #include "solver/physics/particle_kind.hpp"
@@ -200,6 +202,9 @@ RunResult run_simulation(const RunOptions& options, std::ostream& log) {
                              "': " + error.message());
   }
   LostParticleLog lost_log(output / "lost_particles.csv");
+  bodies::BodySystem body_system = bodies::make_body_system(case_data);
+  const bool with_bodies = body_system.body_count() > 0;
+  const BodyPoseLog pose_log(output / "body_poses.csv");
 
   ParticleState state;
   RunCounters counters;
@@ -212,6 +217,7 @@ RunResult run_simulation(const RunOptions& options, std::ostream& log) {
       try {
         const io::Frame frame = io::read_frame(path.string());
         state = state_from_frame(frame);
+        if (with_bodies) bodies::read_body_fields(frame, path.string(), body_system);
         counters = get_counters(frame);
         loaded = true;
         summary.restarted_from_frame = static_cast<std::int64_t>(index);
@@ -227,6 +233,7 @@ RunResult run_simulation(const RunOptions& options, std::ostream& log) {
                                "'; run without --restart to start from the case");
     }
     lost_log.truncate_after(counters.time);
+    if (with_bodies) pose_log.truncate_after(counters.time);
   } else {
     if (!existing_frames.empty()) {
       throw std::runtime_error("output folder '" + output.string() +
@@ -240,14 +247,23 @@ RunResult run_simulation(const RunOptions& options, std::ostream& log) {
   summary.particles_initial = counters.particles_initial;
 
   std::unique_ptr<Backend> backend = make_backend(options.backend, settings);
+  backend->load_bodies(body_system);
   backend->load(state);
   summary.backend = backend->name();
   summary.bytes_per_particle = backend->bytes_per_particle();
 
+  // The bodies' state and springs travel in each frame (restart), their poses in body_poses.csv.
+  auto add_bodies = [&](io::Frame& frame) {
+    if (!with_bodies) return;
+    backend->store_bodies(body_system);
+    bodies::add_body_fields(body_system, frame);
+  };
   auto write_frame_now = [&](const ParticleState& current) {
     io::Frame frame = frame_from_state(current, settings);
     put_counters(frame, counters);
+    add_bodies(frame);
     io::write_frame((frames_folder / io::frame_file_name(counters.frame_index)).string(), frame);
+    if (with_bodies) pose_log.append(counters.time, body_system);
     lost_log.flush();
     ++summary.frames_written;
   };
@@ -330,6 +346,7 @@ RunResult run_simulation(const RunOptions& options, std::ostream& log) {
         backend->store(current);
         io::Frame frame = frame_from_state(current, settings);
         put_counters(frame, counters);
+        add_bodies(frame);
         io::write_frame((output / "failure.bin").string(), frame);
       } catch (const std::exception& ignored) {
         log << "could not write failure.bin: " << ignored.what() << "\n";

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "solver/backend/solver_settings.hpp"
+#include "solver/bodies/body_system.hpp"
 #include "solver/particles/particle_state.hpp"
 
 namespace scree {
@@ -20,6 +21,9 @@ struct StepReport {
   std::uint32_t non_finite_id = 0;
   Vector3d non_finite_position{};
   std::string non_finite_what;
+  // Rigid bodies.
+  int dem_substeps = 0;                // DEM sub-steps in this step (0: no bodies moving)
+  std::uint64_t contact_overflow = 0;  // contacts beyond a particle's capacity (springs dropped)
 };
 
 class Backend {
@@ -28,6 +32,11 @@ class Backend {
   virtual std::string name() const = 0;
   // Takes the particles (any order); Verlet needs previous_velocity/previous_density filled.
   virtual void load(const ParticleState& state) = 0;
+  // Takes the rigid bodies (before load; a case without bodies passes an empty system). Throws
+  // std::runtime_error with the reason when this backend cannot move them.
+  virtual void load_bodies(const bodies::BodySystem& system) = 0;
+  // The bodies' current state and contact springs (unchanged arrays for an empty system).
+  virtual void store_bodies(bodies::BodySystem& system) const = 0;
   // The current particles, in the backend's memory order (restart reproduces it exactly).
   virtual void store(ParticleState& state) const = 0;
   virtual std::size_t particle_count() const = 0;

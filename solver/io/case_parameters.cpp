@@ -54,6 +54,8 @@ void visit_parameters(Parameters& p, Visitor&& visit) {
   visit("MaxLostFraction", p.max_lost_fraction);
   visit("DtMinMaxSteps", p.dt_min_max_steps);
   visit("CellDivisions", p.cell_divisions);
+  visit("RigidAlgorithm", p.rigid_algorithm);
+  visit("RigidSubstepsMax", p.rigid_substeps_max);
   visit("fluid_count", p.fluid_count);
   visit("boundary_count", p.boundary_count);
 }
@@ -152,6 +154,9 @@ void validate_case_parameters(const CaseParameters& p, const std::string& source
   if (p.verlet_steps < 1) fail("VerletSteps must be at least 1");
   if (p.cell_divisions != 1 && p.cell_divisions != 2) fail("CellDivisions must be 1 or 2");
   if (p.dt_min_max_steps < 1) fail("DtMinMaxSteps must be at least 1");
+  if (p.rigid_algorithm != "fixed" && p.rigid_algorithm != "sph" && p.rigid_algorithm != "dem")
+    fail("RigidAlgorithm '" + p.rigid_algorithm + "' is not fixed, sph or dem");
+  if (p.rigid_substeps_max < 1) fail("RigidSubstepsMax must be at least 1 (1: no sub-steps)");
 }
 
 void write_case_parameters(const std::string& path, const CaseParameters& parameters) {

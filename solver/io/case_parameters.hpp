@@ -52,6 +52,11 @@ struct CaseParameters {
   int dt_min_max_steps = 100;       // DtMinMaxSteps: stop after this many steps at DtMin in a row
   int cell_divisions = 2;           // CellDivisions: cell size = kernel support / this (1 or 2;
                                     // 2, cells of h, tests fewer candidates per particle)
+  // Rigid bodies (cases with bodies.txt): RigidAlgorithm fixed (held in place), sph (moved by the
+  // fluid, no contacts) or dem (fluid and DCDEM contacts); RigidSubstepsMax: DEM sub-steps per
+  // fluid step at most (1: the contact time step joins the fluid's dt; solver/bodies/README.md).
+  std::string rigid_algorithm = "dem";
+  int rigid_substeps_max = 200;
 
   std::uint64_t fluid_count = 0;
   std::uint64_t boundary_count = 0;

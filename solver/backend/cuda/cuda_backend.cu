@@ -127,6 +127,17 @@ class CudaBackend final : public Backend {
     SCREE_CUDA_CHECK(cudaMemset(flags_.data(), 0, count));
   }
 
+  // Moving bodies (their sums, Newton-Euler and DCDEM contacts) run on the CPU backend only in
+  // this version; held in place they are walls, which this backend runs.
+  void load_bodies(const bodies::BodySystem& system) override {
+    if (system.body_count() > 0 && system.algorithm != bodies::RigidAlgorithm::fixed) {
+      throw std::runtime_error(
+          "the case has moving rigid bodies, which the CUDA backend does not run in this version: "
+          "run it with --backend cpu, or hold the bodies in place with RigidAlgorithm=\"fixed\"");
+    }
+  }
+  void store_bodies(bodies::BodySystem&) const override {}
+
   void store(ParticleState& state) const override {
     const std::size_t count = count_;
     state.resize(count, verlet());

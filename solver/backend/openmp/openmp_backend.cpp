@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "solver/backend/backend.hpp"
+#include "solver/backend/openmp/openmp_rigid_bodies.hpp"
 #include "solver/backend/particle_checks.hpp"
 #include "solver/backend/time_step_choice.hpp"
 #include "solver/integrators/symplectic.hpp"
@@ -28,11 +29,19 @@ struct HostParticleView {
   const float* densities;
   const float* pressure_terms;  // P / rho^2
   const std::uint32_t* kinds;
+  const std::uint32_t* ids;
   Vector3d position(std::uint32_t i) const { return positions[i]; }
   Vector3f velocity(std::uint32_t i) const { return velocities[i]; }
   float density(std::uint32_t i) const { return densities[i]; }
   float pressure_term(std::uint32_t i) const { return pressure_terms[i]; }
   std::uint32_t kind(std::uint32_t i) const { return kinds[i]; }
+  std::uint32_t id(std::uint32_t i) const { return ids[i]; }
+};
+
+// What an interaction pass bounds the step with: the fluid's inputs and the contacts' own limit.
+struct PassLimits {
+  TimeStepInputs fluid;
+  double contact_time_step = 1e300;
 };
 
 template <class T>
@@ -61,6 +70,20 @@ class OpenmpBackend final : public Backend {
       state_.previous_density = state_.density;
     }
     drop_.assign(state_.size(), 0);
+  }
+
+  void load_bodies(const bodies::BodySystem& system) override {
+    if (system.body_count() > 0 && system.algorithm != bodies::RigidAlgorithm::fixed &&
+        settings_.step_algorithm != StepAlgorithm::symplectic) {
+      throw std::runtime_error(
+          "moving rigid bodies need StepAlgorithm=\"symplectic\" (their Newton-Euler update "
+          "follows its predictor and corrector); change StepAlgorithm or set "
+          "RigidAlgorithm=\"fixed\"");
+    }
+    bodies_.load(system, settings_);
+  }
+  void store_bodies(bodies::BodySystem& system) const override {
+    if (bodies_.body_count() > 0) system = bodies_.system();
   }
 
   // Without the particles flagged by the last step's checks (they leave at the next sort).
@@ -111,6 +134,7 @@ class OpenmpBackend final : public Backend {
     apply_permutation(state_.previous_velocity, permutation_, kept, scratch_vector3f_);
     apply_permutation(state_.previous_density, permutation_, kept, scratch_float_);
     drop_.assign(kept, 0);
+    if (bodies_.moving()) bodies_.index_members(state_);
     // Cells holding fluid, for skipping dry wall particles.
     cell_has_fluid_.assign(cell_count, 0);
     for (std::size_t j = 0; j < kept; ++j) {
@@ -118,8 +142,11 @@ class OpenmpBackend final : public Backend {
     }
   }
 
-  // Pressure from the equation of state, then the interaction pass; returns the dt constraints.
-  TimeStepInputs compute_rates(const FluidModel& model) {
+  // Pressure from the equation of state, then the interaction pass (SPH for every particle, and
+  // for body particles the DEM contacts too: `spring_dt` and `commit_dt` as in
+  // compute_dem_contacts); returns the dt constraints.
+  PassLimits compute_rates(const FluidModel& model, float spring_dt = 0.0f, float commit_dt = -1.0f,
+                           StepReport* report = nullptr) {
     const std::size_t count = state_.size();
     pressure_term_.resize(count);
     acceleration_.resize(count);
@@ -132,32 +159,54 @@ class OpenmpBackend final : public Backend {
     }
 
     const HostParticleView view{state_.position.data(), state_.velocity.data(),
-                                state_.density.data(), pressure_term_.data(), state_.kind.data()};
+                                state_.density.data(),  pressure_term_.data(),
+                                state_.kind.data(),     state_.id.data()};
     const CellNeighbourWalker walker{settings_.grid, cell_begin_.data()};
+    const bool moving_bodies = bodies_.moving();
+    const bool contacts = bodies_.contacts();
+    const DemModel dem = bodies_.system().dem_model();
+    const float body_particle_mass = model.boundary_particle_mass;
     double maximum_force = 0.0;
     double maximum_viscous_rate = 0.0;
+    double contact_time_step = 1e300;
+    std::uint64_t overflow = 0;
     // Dynamic chunks: cost per particle varies (a dry wall particle is far cheaper than a fluid
     // one), and cell-sorted order clusters them; each particle is summed by one thread, so the
     // results do not depend on the schedule.
     auto run = [&](const auto& kernel) {
-#pragma omp parallel for schedule(dynamic, 256) reduction(max : maximum_force, maximum_viscous_rate)
+#pragma omp parallel for schedule(dynamic, 256) \
+    reduction(max : maximum_force, maximum_viscous_rate) reduction(min : contact_time_step) \
+    reduction(+ : overflow)
       for (std::int64_t i = 0; i < n; ++i) {
-        // A wall particle with no fluid in the cells around it has zero rates (walls see only
-        // fluid): skip the walk.
-        if (!is_fluid(state_.kind[i]) &&
-            !any_flagged_cell_around(settings_.grid, state_.position[i], cell_has_fluid_.data())) {
-          acceleration_[i] = {0.0f, 0.0f, 0.0f};
-          density_rate_[i] = 0.0f;
-          continue;
+        const ParticleType type = particle_type(state_.kind[i]);
+        ParticleRates rates{{0.0f, 0.0f, 0.0f}, 0.0f, 0.0f};
+        // A solid particle with no fluid in the cells around it has zero SPH rates (solids see
+        // only fluid): skip the walk.
+        if (type == ParticleType::fluid ||
+            any_flagged_cell_around(settings_.grid, state_.position[i], cell_has_fluid_.data())) {
+          rates = compute_fluid_rates(static_cast<std::uint32_t>(i), view, walker, model, kernel);
         }
-        const ParticleRates rates =
-            compute_fluid_rates(static_cast<std::uint32_t>(i), view, walker, model, kernel);
-        acceleration_[i] = rates.acceleration;
         density_rate_[i] = rates.density_rate;
-        const double force = norm(rates.acceleration);
-        if (force > maximum_force) maximum_force = force;
         if (rates.maximum_viscous_rate > maximum_viscous_rate)
           maximum_viscous_rate = rates.maximum_viscous_rate;
+        if (type == ParticleType::body && moving_bodies) {
+          const std::uint32_t member = bodies_.member_of(state_.id[i]);
+          bodies_.fluid_force[member] = body_particle_mass * rates.acceleration;
+          if (contacts) {
+            const DemParticleResult result = compute_dem_contacts(
+                static_cast<std::uint32_t>(i), view, walker, dem, bodies_.history_in(member),
+                bodies_.history_out(member), spring_dt, commit_dt);
+            bodies_.contact_force[member] = result.force;
+            bodies_.contact_weight[member] = result.contact_weight;
+            if (result.time_step < contact_time_step) contact_time_step = result.time_step;
+            overflow += result.overflow;
+          }
+          acceleration_[i] = {0.0f, 0.0f, 0.0f};  // body particles follow their body
+          continue;
+        }
+        acceleration_[i] = type == ParticleType::fluid ? rates.acceleration : Vector3f{0, 0, 0};
+        const double force = norm(acceleration_[i]);
+        if (force > maximum_force) maximum_force = force;
       }
     };
     const auto h = static_cast<float>(settings_.smoothing_length);
@@ -166,13 +215,26 @@ class OpenmpBackend final : public Backend {
     } else {
       run(CubicSplineKernel::make(h, settings_.dimensions));
     }
-    return {maximum_force, maximum_viscous_rate};
+    if (report) report->contact_overflow += overflow;
+    return {{maximum_force, maximum_viscous_rate}, contact_time_step};
   }
 
   void step_symplectic(const FluidModel& model, double time, StepReport& report) {
     const std::size_t count = state_.size();
     const std::int64_t n = static_cast<std::int64_t>(count);
-    const double dt = choose_time_step(settings_, compute_rates(model), time, report);
+    const PassLimits limits = compute_rates(model, 0.0f, -1.0f, &report);
+    double dt = choose_time_step(settings_, limits.fluid, time, report);
+    const bool moving_bodies = bodies_.moving();
+    const bool contacts = bodies_.contacts();
+    int substeps = 1;
+    std::vector<RigidBodyState> body_start;
+    std::vector<BodyLoad> fluid_loads, contact_loads;
+    if (moving_bodies) {
+      if (contacts) dt = limit_for_contacts(dt, limits.contact_time_step, substeps, report);
+      body_start = bodies_.system().states;
+      bodies_.sum_loads(body_start, true, contacts, fluid_loads, contact_loads);
+      if (!contacts) contact_loads.assign(bodies_.body_count(), BodyLoad{});
+    }
     const float rho0 = model.equation_of_state.reference_density;
     start_position_ = state_.position;
     start_velocity_ = state_.velocity;
@@ -186,7 +248,24 @@ class OpenmpBackend final : public Backend {
       state_.velocity[i] = half.velocity;
       state_.density[i] = half.density;
     }
-    compute_rates(model);
+    std::vector<RigidBodyState> body_half;
+    if (moving_bodies) {
+      const std::vector<BodyLoad> loads =
+          bodies_.total_loads(fluid_loads, contact_loads, model.gravity);
+      body_half.resize(body_start.size());
+      for (std::size_t b = 0; b < body_start.size(); ++b)
+        body_half[b] =
+            rigid_body_half_state(body_start[b], bodies_.system().inertia[b], loads[b], dt);
+      bodies_.place_particles(body_half, state_);
+    }
+    // With one sub-step the half-state pass's contacts are the step's; otherwise the sub-steps
+    // advance the springs.
+    const float commit_dt = contacts && substeps == 1 ? static_cast<float>(dt) : -1.0f;
+    compute_rates(model, static_cast<float>(0.5 * dt), commit_dt, &report);
+    if (moving_bodies) {
+      bodies_.sum_loads(body_half, true, contacts && substeps == 1, fluid_loads, contact_loads);
+      if (!contacts) contact_loads.assign(bodies_.body_count(), BodyLoad{});
+    }
 #pragma omp parallel for schedule(static)
     for (std::int64_t i = 0; i < n; ++i) {
       const ParticleSnapshot end = symplectic_corrector(
@@ -196,12 +275,94 @@ class OpenmpBackend final : public Backend {
       state_.velocity[i] = end.velocity;
       state_.density[i] = end.density;
     }
+    if (moving_bodies) {
+      std::vector<RigidBodyState> body_end;
+      if (substeps == 1) {
+        if (contacts) bodies_.commit_history();
+        const std::vector<BodyLoad> loads =
+            bodies_.total_loads(fluid_loads, contact_loads, model.gravity);
+        body_end.resize(body_start.size());
+        for (std::size_t b = 0; b < body_start.size(); ++b)
+          body_end[b] = rigid_body_full_step(body_start[b], body_half[b],
+                                             bodies_.system().inertia[b], loads[b], dt);
+      } else {
+        body_end = contact_substeps(model, body_start, fluid_loads, dt, substeps, report);
+      }
+      wrap_body_centres(body_end);
+      bodies_.system().states = body_end;
+      bodies_.place_particles(body_end, state_);
+      report.dem_substeps = substeps;
+    }
+  }
+
+  // The contact time step bounds the step: directly (RigidSubstepsMax = 1), or through the
+  // number of DEM sub-steps inside it, at most RigidSubstepsMax.
+  double limit_for_contacts(double dt, double contact_time_step, int& substeps,
+                            StepReport& report) {
+    substeps = 1;
+    if (!(contact_time_step < dt)) return dt;
+    const int substeps_max = bodies_.substeps_max();
+    if (dt > substeps_max * contact_time_step) {
+      dt = substeps_max * contact_time_step;
+      report.time_step = dt;
+    }
+    substeps = static_cast<int>(std::ceil(dt / contact_time_step - 1e-9));
+    if (substeps < 1) substeps = 1;
+    return dt;
+  }
+
+  // The DEM sub-steps of one fluid step (solver/bodies/README.md): the bodies advance from the
+  // step's start in `substeps` steps of dt / substeps, each a half state, a contact pass there and
+  // a full step, with the fluid's load held at its half-step value.
+  std::vector<RigidBodyState> contact_substeps(const FluidModel& model,
+                                               const std::vector<RigidBodyState>& start,
+                                               const std::vector<BodyLoad>& fluid_loads, double dt,
+                                               int substeps, StepReport& report) {
+    const double substep = dt / substeps;
+    const HostParticleView view{state_.position.data(), state_.velocity.data(),
+                                state_.density.data(),  pressure_term_.data(),
+                                state_.kind.data(),     state_.id.data()};
+    const CellNeighbourWalker walker{settings_.grid, cell_begin_.data()};
+    const bodies::BodySystem& system = bodies_.system();
+    std::vector<RigidBodyState> states = start;
+    std::vector<RigidBodyState> half(start.size());
+    std::vector<BodyLoad> contact_loads(start.size());
+    std::vector<BodyLoad> unused;
+    for (std::size_t b = 0; b < start.size(); ++b)
+      contact_loads[b] = {system.dem_force[b], system.dem_torque[b]};
+    for (int k = 0; k < substeps; ++k) {
+      std::vector<BodyLoad> loads = bodies_.total_loads(fluid_loads, contact_loads, model.gravity);
+      for (std::size_t b = 0; b < states.size(); ++b)
+        half[b] = rigid_body_half_state(states[b], system.inertia[b], loads[b], substep);
+      bodies_.place_particles(half, state_);
+      bodies_.contact_pass(view, walker, static_cast<float>(0.5 * substep),
+                           static_cast<float>(substep), report.contact_overflow);
+      bodies_.commit_history();
+      bodies_.sum_loads(half, false, true, unused, contact_loads);
+      loads = bodies_.total_loads(fluid_loads, contact_loads, model.gravity);
+      for (std::size_t b = 0; b < states.size(); ++b)
+        states[b] = rigid_body_full_step(states[b], half[b], system.inertia[b], loads[b], substep);
+    }
+    return states;
+  }
+
+  // Centres on periodic axes stay inside the domain (the particles are wrapped one by one).
+  void wrap_body_centres(std::vector<RigidBodyState>& states) const {
+    const ParticleLimits limits = make_particle_limits(settings_);
+    for (RigidBodyState& body : states) {
+      wrap_or_check_axis(body.centre.x, limits.domain_min.x, limits.domain_max.x,
+                         limits.periodic[0]);
+      wrap_or_check_axis(body.centre.y, limits.domain_min.y, limits.domain_max.y,
+                         limits.periodic[1]);
+      wrap_or_check_axis(body.centre.z, limits.domain_min.z, limits.domain_max.z,
+                         limits.periodic[2]);
+    }
   }
 
   void step_verlet(const FluidModel& model, double time, std::uint64_t step_index,
                    StepReport& report) {
     const std::int64_t n = static_cast<std::int64_t>(state_.size());
-    const double dt = choose_time_step(settings_, compute_rates(model), time, report);
+    const double dt = choose_time_step(settings_, compute_rates(model).fluid, time, report);
     const float rho0 = model.equation_of_state.reference_density;
     const bool decoupling =
         (step_index + 1) % static_cast<std::uint64_t>(settings_.verlet_steps) == 0;
@@ -256,6 +417,7 @@ class OpenmpBackend final : public Backend {
 
   SolverSettings settings_;
   ParticleState state_;
+  OpenmpRigidBodies bodies_;
   std::vector<std::uint8_t> drop_;
   std::vector<std::uint8_t> cell_has_fluid_;
   std::vector<float> pressure_term_;  // P / rho^2 per particle, for the momentum equation

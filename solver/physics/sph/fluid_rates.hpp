@@ -10,7 +10,12 @@
 //   time-step constraint inputs: |f_a| and max_b |h v_ab . r_ab / (r_ab^2 + eta^2)|
 //   (Monaghan & Kos 1999; the seed's "stability constraints").
 // Boundary particles (DBC, Crespo et al. 2007, CMC 5:173) only integrate continuity from fluid
-// neighbours; fluid particles see fluid and boundary neighbours.
+// neighbours; fluid particles see fluid, boundary and body neighbours. Body particles (rigid
+// bodies) integrate continuity like boundaries and also sum the momentum terms of their fluid
+// neighbours, without gravity: m_a times that acceleration is the fluid's force on the particle,
+// equal and opposite to what its neighbours feel (Monaghan et al. 2003; Canelas et al. 2016).
+// Density diffusion acts between fluid particles and across the fluid-body interface (the seed's
+// "delta terms"), not across DBC walls (see below).
 #pragma once
 
 #include <cstdint>
@@ -25,7 +30,7 @@
 namespace scree {
 
 struct ParticleRates {
-  Vector3f acceleration;       // dv/dt including gravity (zero for boundary particles)
+  Vector3f acceleration;       // dv/dt: fluid with gravity; body from the fluid only; walls 0
   float density_rate;          // drho/dt
   float maximum_viscous_rate;  // max_b |h v_ab . r_ab / (r^2 + eta^2)|, for the CFL constraint
 };
@@ -40,7 +45,9 @@ SCREE_HOSTDEVICE ParticleRates compute_fluid_rates(std::uint32_t a, const View& 
   const Vector3d position_a = particles.position(a);
   const Vector3f velocity_a = particles.velocity(a);
   const float density_a = particles.density(a);
-  const bool fluid_a = is_fluid(particles.kind(a));
+  const ParticleType type_a = particle_type(particles.kind(a));
+  const bool fluid_a = type_a == ParticleType::fluid;
+  const bool wall_a = type_a == ParticleType::boundary;
   const float pressure_term_a = particles.pressure_term(a);
   const float sound_speed_a = model.equation_of_state.sound_speed(density_a);
   const float h = model.smoothing_length;
@@ -56,7 +63,7 @@ SCREE_HOSTDEVICE ParticleRates compute_fluid_rates(std::uint32_t a, const View& 
     for (std::uint32_t b = begin; b < end; ++b) {
       const std::uint32_t kind_b = particles.kind(b);
       const bool fluid_b = is_fluid(kind_b);
-      if (!fluid_a && !fluid_b) continue;  // wall-wall pairs do not interact
+      if (!fluid_a && !fluid_b) continue;  // solid-solid pairs: no SPH (the DEM's business)
       const Vector3f r_ab = to_float(shifted_position_a - particles.position(b));
       const float distance_squared = squared_norm(r_ab);
       if (distance_squared >= model.support_squared || distance_squared < 1e-18f) continue;
@@ -74,11 +81,12 @@ SCREE_HOSTDEVICE ParticleRates compute_fluid_rates(std::uint32_t a, const View& 
       const float viscous_rate = fabsf(h * velocity_dot_position * inverse_softened_distance);
       maximum_viscous_rate =
           viscous_rate > maximum_viscous_rate ? viscous_rate : maximum_viscous_rate;
-      if (!fluid_a) continue;
+      if (wall_a) continue;
 
-      // Momentum: pressure and viscosity.
+      // Momentum: pressure and viscosity (ViscoBoundFactor between fluid and solid).
       float pair_factor = pressure_term_a + particles.pressure_term(b);
-      const float viscosity_scale = fluid_b ? 1.0f : model.viscosity_boundary_factor;
+      const bool fluid_pair = fluid_a && fluid_b;
+      const float viscosity_scale = fluid_pair ? 1.0f : model.viscosity_boundary_factor;
       if (model.viscosity_treatment == ViscosityTreatment::artificial) {
         if (velocity_dot_position < 0.0f) {  // Monaghan's Pi_ab acts on approaching pairs only
           const float mean_sound_speed =
@@ -96,11 +104,13 @@ SCREE_HOSTDEVICE ParticleRates compute_fluid_rates(std::uint32_t a, const View& 
                         v_ab;
       }
 
-      // Density diffusion between fluid particles only: DBC wall densities do not follow the
-      // hydrostatic profile (deep wall layers stay at rho0), so diffusing across the wall would
-      // pull the fluid next to it off equilibrium (DualSPHysics's DDT2 variant).
+      // Density diffusion between fluid particles and across fluid-body pairs, not across walls:
+      // DBC wall densities do not follow the hydrostatic profile (deep wall layers stay at rho0),
+      // so diffusing across the wall would pull the fluid next to it off equilibrium
+      // (DualSPHysics's DDT2 variant).
       const DensityDiffusionModel& diffusion = model.density_diffusion;
-      if (diffusion.type != DensityDiffusion::none && fluid_b) {
+      const bool wall_b = particle_type(kind_b) == ParticleType::boundary;
+      if (diffusion.type != DensityDiffusion::none && !wall_b) {
         diffusion_rate += diffusion.rate(r_ab, density_a, density_b, model.equation_of_state,
                                          mass_b, position_dot_gradient, inverse_softened_distance);
       }
@@ -110,8 +120,10 @@ SCREE_HOSTDEVICE ParticleRates compute_fluid_rates(std::uint32_t a, const View& 
   ParticleRates rates;
   if (fluid_a) {
     rates.acceleration = acceleration + model.gravity;
-  } else {
+  } else if (wall_a) {
     rates.acceleration = {0.0f, 0.0f, 0.0f};
+  } else {
+    rates.acceleration = acceleration;  // a body particle: the fluid's pull only
   }
   rates.density_rate = density_rate + diffusion_rate;
   rates.maximum_viscous_rate = maximum_viscous_rate;

@@ -1,0 +1,104 @@
+#include "solver/backend/openmp/openmp_rigid_bodies.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "solver/backend/particle_checks.hpp"
+#include "solver/physics/particle_kind.hpp"
+
+namespace scree {
+
+void OpenmpRigidBodies::load(const bodies::BodySystem& system, const SolverSettings& settings) {
+  system_ = system;
+  settings_ = settings;
+  moving_ = system_.body_count() > 0 && system_.algorithm != bodies::RigidAlgorithm::fixed;
+  const std::size_t members = system_.member_count();
+  fluid_force.assign(members, Vector3f{0.0f, 0.0f, 0.0f});
+  contact_force.assign(members, Vector3f{0.0f, 0.0f, 0.0f});
+  contact_weight.assign(members, 0.0f);
+  next_contacts_ = system_.contacts;
+  member_slot_.assign(members, 0);
+}
+
+void OpenmpRigidBodies::index_members(const ParticleState& state) {
+  const std::int64_t count = static_cast<std::int64_t>(state.size());
+  const std::uint32_t first = system_.first_member_id;
+  const std::uint32_t members = static_cast<std::uint32_t>(member_slot_.size());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < count; ++i) {
+    if (particle_type(state.kind[i]) != ParticleType::body) continue;
+    const std::uint32_t member = state.id[i] - first;
+    if (member < members) member_slot_[member] = static_cast<std::uint32_t>(i);
+  }
+}
+
+void OpenmpRigidBodies::sum_loads(const std::vector<RigidBodyState>& states, bool with_fluid,
+                                  bool with_contacts, std::vector<BodyLoad>& fluid_loads,
+                                  std::vector<BodyLoad>& contact_loads) {
+  const std::int64_t bodies = static_cast<std::int64_t>(system_.body_count());
+  fluid_loads.resize(bodies);
+  contact_loads.resize(bodies);
+#pragma omp parallel for schedule(dynamic, 16)
+  for (std::int64_t b = 0; b < bodies; ++b) {
+    Vector3d fluid_force_sum{0, 0, 0}, fluid_torque{0, 0, 0};
+    Vector3d contact_force_sum{0, 0, 0}, contact_torque{0, 0, 0};
+    double weight = 0.0;
+    for (std::uint32_t m = system_.member_begin[b]; m < system_.member_begin[b + 1]; ++m) {
+      const Vector3d arm = rotate(states[b].orientation, to_double(system_.member_offsets[m]));
+      if (with_fluid) {
+        const Vector3d force = to_double(fluid_force[m]);
+        fluid_force_sum += force;
+        fluid_torque += cross(arm, force);
+      }
+      if (with_contacts) {
+        const Vector3d force = to_double(contact_force[m]);
+        contact_force_sum += force;
+        contact_torque += cross(arm, force);
+        weight += contact_weight[m];
+      }
+    }
+    if (with_fluid) fluid_loads[b] = {fluid_force_sum, fluid_torque};
+    if (with_contacts) {
+      contact_loads[b] = {contact_force_sum, contact_torque};
+      system_.contact_weight[b] = static_cast<float>(weight);
+      system_.mass_per_contact[b] =
+          static_cast<float>(system_.inertia[b].mass / std::max(1.0, weight));
+      system_.dem_force[b] = contact_force_sum;
+      system_.dem_torque[b] = contact_torque;
+    }
+  }
+}
+
+std::vector<BodyLoad> OpenmpRigidBodies::total_loads(const std::vector<BodyLoad>& fluid_loads,
+                                                     const std::vector<BodyLoad>& contact_loads,
+                                                     const Vector3f& gravity) const {
+  std::vector<BodyLoad> total(system_.body_count());
+  const Vector3d g = to_double(gravity);
+  for (std::size_t b = 0; b < total.size(); ++b) {
+    total[b].force = fluid_loads[b].force + contact_loads[b].force + system_.inertia[b].mass * g;
+    total[b].torque = fluid_loads[b].torque + contact_loads[b].torque;
+  }
+  return total;
+}
+
+void OpenmpRigidBodies::place_particles(const std::vector<RigidBodyState>& states,
+                                        ParticleState& state) const {
+  const std::int64_t bodies = static_cast<std::int64_t>(system_.body_count());
+  const ParticleLimits limits = make_particle_limits(settings_);
+#pragma omp parallel for schedule(dynamic, 16)
+  for (std::int64_t b = 0; b < bodies; ++b) {
+    const RigidBodyState& body = states[b];
+    for (std::uint32_t m = system_.member_begin[b]; m < system_.member_begin[b + 1]; ++m) {
+      const std::uint32_t slot = member_slot_[m];
+      const Vector3d arm = rotate(body.orientation, to_double(system_.member_offsets[m]));
+      Vector3d position = body.centre + arm;
+      wrap_or_check_axis(position.x, limits.domain_min.x, limits.domain_max.x, limits.periodic[0]);
+      wrap_or_check_axis(position.y, limits.domain_min.y, limits.domain_max.y, limits.periodic[1]);
+      wrap_or_check_axis(position.z, limits.domain_min.z, limits.domain_max.z, limits.periodic[2]);
+      state.position[slot] = position;
+      state.velocity[slot] = to_float(body.velocity + cross(body.angular_velocity, arm));
+    }
+  }
+}
+
+}  // namespace scree

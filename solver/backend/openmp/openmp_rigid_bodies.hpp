@@ -1,0 +1,92 @@
+// The rigid bodies of the CPU backend: which particle slot holds each body particle after a sort,
+// the per-particle force arrays the interaction pass fills, the sum per body (force and torque),
+// the DEM-only pass of the sub-steps, and placing body particles where their body is.
+// The physics is the shared HOSTDEVICE code (physics/bodies, physics/dem); this is only the
+// OpenMP bookkeeping around it.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "solver/backend/solver_settings.hpp"
+#include "solver/bodies/body_system.hpp"
+#include "solver/particles/particle_state.hpp"
+#include "solver/physics/bodies/rigid_body_motion.hpp"
+#include "solver/physics/dem/dem_contacts.hpp"
+
+namespace scree {
+
+class OpenmpRigidBodies {
+ public:
+  void load(const bodies::BodySystem& system, const SolverSettings& settings);
+  // Bodies that move (RigidAlgorithm sph or dem).
+  bool moving() const { return moving_; }
+  // Bodies that touch (RigidAlgorithm dem).
+  bool contacts() const { return moving_ && system_.algorithm == bodies::RigidAlgorithm::dem; }
+  const bodies::BodySystem& system() const { return system_; }
+  bodies::BodySystem& system() { return system_; }
+  std::size_t body_count() const { return system_.body_count(); }
+  int substeps_max() const { return system_.substeps_max; }
+
+  // After each sort: the particle slot of every body particle.
+  void index_members(const ParticleState& state);
+  std::uint32_t member_of(std::uint32_t id) const { return id - system_.first_member_id; }
+  const std::vector<std::uint32_t>& member_slots() const { return member_slot_; }
+
+  // Filled by the interaction pass, per body particle (member index).
+  std::vector<Vector3f> fluid_force;    // m_a times the fluid's acceleration of the particle
+  std::vector<Vector3f> contact_force;  // DEM
+  std::vector<float> contact_weight;
+
+  const ContactRecord* history_in(std::uint32_t member) const {
+    return system_.contacts.data() + static_cast<std::size_t>(member) * kContactCapacity;
+  }
+  ContactRecord* history_out(std::uint32_t member) {
+    return next_contacts_.data() + static_cast<std::size_t>(member) * kContactCapacity;
+  }
+  // The springs written by the last committing evaluation become the current ones.
+  void commit_history() { system_.contacts.swap(next_contacts_); }
+
+  // Sums the member forces of the bodies posed at `states` (torque arms from the offsets) into
+  // the fluid and contact loads of each body; updates the contact weights (the next evaluation's
+  // mass per contact) when `with_contacts`.
+  void sum_loads(const std::vector<RigidBodyState>& states, bool with_fluid, bool with_contacts,
+                 std::vector<BodyLoad>& fluid_loads, std::vector<BodyLoad>& contact_loads);
+  // fluid + contact + gravity, per body.
+  std::vector<BodyLoad> total_loads(const std::vector<BodyLoad>& fluid_loads,
+                                    const std::vector<BodyLoad>& contact_loads,
+                                    const Vector3f& gravity) const;
+
+  // Moves the body particles (slots from index_members) to their bodies at `states`, with the
+  // rigid velocities; wraps periodic axes.
+  void place_particles(const std::vector<RigidBodyState>& states, ParticleState& state) const;
+
+  // The DEM alone over the body particles (the sub-step pass): contact forces and weights.
+  template <class View, class Walker>
+  void contact_pass(const View& view, const Walker& walker, float spring_dt, float commit_dt,
+                    std::uint64_t& overflow) {
+    const DemModel model = system_.dem_model();
+    const std::int64_t members = static_cast<std::int64_t>(member_slot_.size());
+    std::uint64_t dropped = 0;
+#pragma omp parallel for schedule(dynamic, 64) reduction(+ : dropped)
+    for (std::int64_t m = 0; m < members; ++m) {
+      const std::uint32_t slot = member_slot_[m];
+      const DemParticleResult result =
+          compute_dem_contacts(slot, view, walker, model, history_in(static_cast<std::uint32_t>(m)),
+                               history_out(static_cast<std::uint32_t>(m)), spring_dt, commit_dt);
+      contact_force[m] = result.force;
+      contact_weight[m] = result.contact_weight;
+      dropped += result.overflow;
+    }
+    overflow += dropped;
+  }
+
+ private:
+  bodies::BodySystem system_;
+  bool moving_ = false;
+  SolverSettings settings_;
+  std::vector<std::uint32_t> member_slot_;
+  std::vector<ContactRecord> next_contacts_;
+};
+
+}  // namespace scree
