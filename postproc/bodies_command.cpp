@@ -79,6 +79,10 @@ int run_bodies_command(const std::vector<std::string>& arguments) {
   if (table.times.empty() || table.body_count == 0) {
     throw std::runtime_error(poses_path + " has a header but no rows (the run wrote no frame yet)");
   }
+  if (table.dropped_incomplete_time >= 0.0) {
+    std::cout << "bodies: the rows of t = " << table.dropped_incomplete_time
+              << " s are incomplete (a running solver?) and left out\n";
+  }
   std::vector<std::uint32_t> bodies;
   if (line.has("--bodies")) {
     bodies = parse_body_list(line.text("--bodies", ""), table.body_count);
@@ -102,7 +106,7 @@ int run_bodies_command(const std::vector<std::string>& arguments) {
                   << table.body_count << " (is --case the case of this run?)\n";
       }
     }
-  } catch (const std::exception& error) {
+  } catch (const std::exception&) {
     if (line.has("--case")) throw;  // asked for explicitly: a problem is an error
   }
 

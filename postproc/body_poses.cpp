@@ -39,7 +39,15 @@ BodyPoseTable read_body_poses(const std::string& path) {
   const std::string text = io::read_whole_file(path);
   BodyPoseTable table;
   table.source = path;
-  std::istringstream lines(text);
+  // A running solver appends rows: a last line without its newline is still being written and
+  // is left out (so is a last time that does not list every body yet, below).
+  const std::size_t complete_end = text.rfind('\n');
+  std::istringstream lines(complete_end == std::string::npos ? std::string()
+                                                             : text.substr(0, complete_end + 1));
+  if (complete_end == std::string::npos && !text.empty()) {
+    throw std::runtime_error(path + ": no complete line (expected the header '" +
+                             std::string(kHeader) + "')");
+  }
   std::string line;
   std::size_t line_number = 0;
   const auto fail = [&](const std::string& what) {
@@ -125,10 +133,10 @@ BodyPoseTable read_body_poses(const std::string& path) {
   }
   if (!first_time_closed) table.body_count = next_body;
   if (!table.times.empty() && next_body != table.body_count) {
-    line_number = 0;
-    throw std::runtime_error(path + ": the last time lists " + std::to_string(next_body) +
-                             " bodies, the first lists " + std::to_string(table.body_count) +
-                             " (a truncated file? rerun or restart the solver)");
+    // The last time is incomplete (being written, or the run was killed while writing it).
+    table.dropped_incomplete_time = table.times.back();
+    table.times.pop_back();
+    table.poses.resize(table.times.size() * table.body_count);
   }
   return table;
 }

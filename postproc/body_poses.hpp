@@ -26,6 +26,9 @@ struct BodyPoseTable {
   std::uint32_t body_count = 0;
   std::vector<double> times;    // ascending output times (s)
   std::vector<BodyPose> poses;  // times.size() x body_count, time-major
+  // The time of a last, incomplete group of rows that was left out (a running or killed
+  // solver), or a negative value when none was.
+  double dropped_incomplete_time = -1.0;
 
   const BodyPose& pose(std::size_t time_index, std::uint32_t body) const {
     return poses[time_index * body_count + body];
@@ -37,7 +40,9 @@ std::string body_poses_path(const std::string& output_directory);
 
 // Strict reader: the header must be the one above; every time must list bodies 0 .. B-1 in
 // order with the same B; times must increase; quaternions must have |q| within 1e-3 of 1 (they
-// are normalised). Throws std::runtime_error naming the file and line and what to fix.
+// are normalised). Throws std::runtime_error naming the file and line and what to fix. Rows
+// still being written by a running solver are left out, not refused: a last line without its
+// newline, and a last time listing fewer bodies than the first (dropped_incomplete_time).
 BodyPoseTable read_body_poses(const std::string& path);
 
 // The pose of `body` at `time`: the row's pose when `time` is an output time (within 1e-9 s

@@ -148,10 +148,25 @@ TEST_CASE("bodies: body_poses.csv is checked line by line", "[postproc][bodies]"
              Contains(":2: column 15: 'x' is not a number"));
   CHECK_THAT(read_error(std::string(kHeader) + "0,1,1,0,0,1,0,0,0,0,0,0,0,0,0\n"),
              Contains("expected body 0"));
-  CHECK_THAT(read_error(std::string(kHeader) +
-                        "0,0,1,0,0,1,0,0,0,0,0,0,0,0,0\n0,1,1,0,0,1,0,0,0,0,0,0,0,0,0\n"
-                        "1,0,1,0,0,1,0,0,0,0,0,0,0,0,0\n"),
-             Contains("the last time lists 1 bodies, the first lists 2"));
+  CHECK_THAT(read_error("time,body,x"), Contains("no complete line"));
+}
+
+TEST_CASE("bodies: rows a running solver is still writing are left out", "[postproc][bodies]") {
+  const std::string two_times = std::string(kHeader) +
+                                "0,0,1,0,0,1,0,0,0,0,0,0,0,0,0\n0,1,2,0,0,1,0,0,0,0,0,0,0,0,0\n"
+                                "1,0,1,0,0,1,0,0,0,0,0,0,0,0,0\n1,1,2,0,0,1,0,0,0,0,0,0,0,0,0\n";
+  // The third time has body 0 only, and body 1's row is half written (no newline).
+  const std::string root =
+      write_poses("body_running", two_times + "2,0,1,0,0,1,0,0,0,0,0,0,0,0,0\n2,1,2,0,0,1,0");
+  const BodyPoseTable table = read_body_poses(root + "/body_poses.csv");
+  CHECK(table.body_count == 2);
+  REQUIRE(table.times.size() == 2);
+  CHECK(table.poses.size() == 4);
+  CHECK(table.dropped_incomplete_time == 2.0);
+  const BodyPoseTable complete =
+      read_body_poses(write_poses("body_complete", two_times) + "/body_poses.csv");
+  CHECK(complete.times.size() == 2);
+  CHECK(complete.dropped_incomplete_time < 0.0);
 }
 
 TEST_CASE("bodies: the command writes per-body CSV, the summary and the plot",
