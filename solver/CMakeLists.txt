@@ -40,6 +40,7 @@ add_library(scree_solver_app STATIC
   app/run_summary.cpp
   app/state_frames.cpp
   app/body_pose_log.cpp
+  app/disk_space_check.cpp
   app/simulation_run.cpp
   backend/backend_factory.cpp)
 target_link_libraries(scree_solver_app PUBLIC scree_cpu_backend)

@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "solver/app/body_pose_log.hpp"
+#include "solver/app/disk_space_check.hpp"
 #include "solver/app/run_summary.hpp"
 #include "solver/app/state_frames.hpp"
 #include "solver/backend/backend.hpp"
@@ -267,6 +268,18 @@ RunResult run_simulation(const RunOptions& options, std::ostream& log) {
     lost_log.flush();
     ++summary.frames_written;
   };
+  {
+    // Before the first frame and step: stop now if the frames would not fit on the disk.
+    io::Frame sample = frame_from_state(state, settings);
+    put_counters(sample, counters);
+    add_bodies(sample);
+    std::uint64_t frames =
+        frames_to_write(counters.time, parameters.time_max, parameters.time_out, !options.restart);
+    // --max-steps N writes at most a frame per step, the final and the initial one.
+    if (options.max_steps > 0) frames = std::min<std::uint64_t>(frames, options.max_steps + 2);
+    require_disk_space(output.string(), encoded_frame_bytes(sample), frames,
+                       available_disk_bytes(output.string()));
+  }
   if (!options.restart) write_frame_now(state);
 
   RunResult result;
