@@ -43,6 +43,9 @@ BodyTrajectory make_body_trajectory(const BodyPoseTable& table, std::uint32_t bo
       const BodyTrajectorySample& previous = trajectory.samples.back();
       sample.roll_x_degrees = unwrapped(sample.roll_x_degrees, previous.roll_x_degrees);
       sample.yaw_z_degrees = unwrapped(sample.yaw_z_degrees, previous.yaw_z_degrees);
+      sample.turned_degrees =
+          previous.turned_degrees +
+          angle_between(previous.pose.orientation, sample.pose.orientation) * kDegreesPerRadian;
     }
     sample.speed = vector_length(sample.pose.velocity);
     sample.angular_speed = vector_length(sample.pose.angular_velocity);
@@ -60,6 +63,7 @@ BodyMotionSummary summarize_body_motion(const BodyTrajectory& trajectory) {
   summary.end = trajectory.samples.back().pose.centre;
   summary.final_displacement = trajectory.samples.back().displacement_length;
   summary.final_rotation_degrees = trajectory.samples.back().rotation_angle_degrees;
+  summary.turned_degrees = trajectory.samples.back().turned_degrees;
   for (std::size_t k = 0; k < trajectory.samples.size(); ++k) {
     const BodyTrajectorySample& sample = trajectory.samples[k];
     summary.maximum_displacement =
@@ -78,8 +82,8 @@ BodyMotionSummary summarize_body_motion(const BodyTrajectory& trajectory) {
 
 void write_body_trajectory_csv(const std::string& path, const BodyTrajectory& trajectory) {
   std::ostringstream text;
-  text << "time,x,y,z,dx,dy,dz,displacement,qw,qx,qy,qz,rotation_angle_deg,roll_x_deg,"
-          "pitch_y_deg,yaw_z_deg,vx,vy,vz,speed,wx,wy,wz,angular_speed\n"
+  text << "time,x,y,z,dx,dy,dz,displacement,qw,qx,qy,qz,rotation_angle_deg,turned_deg,"
+          "roll_x_deg,pitch_y_deg,yaw_z_deg,vx,vy,vz,speed,wx,wy,wz,angular_speed\n"
        << std::setprecision(10);
   for (const BodyTrajectorySample& s : trajectory.samples) {
     const BodyPose& p = s.pose;
@@ -87,10 +91,10 @@ void write_body_trajectory_csv(const std::string& path, const BodyTrajectory& tr
          << s.displacement[0] << ',' << s.displacement[1] << ',' << s.displacement[2] << ','
          << s.displacement_length << ',' << p.orientation[0] << ',' << p.orientation[1] << ','
          << p.orientation[2] << ',' << p.orientation[3] << ',' << s.rotation_angle_degrees << ','
-         << s.roll_x_degrees << ',' << s.pitch_y_degrees << ',' << s.yaw_z_degrees << ','
-         << p.velocity[0] << ',' << p.velocity[1] << ',' << p.velocity[2] << ',' << s.speed << ','
-         << p.angular_velocity[0] << ',' << p.angular_velocity[1] << ',' << p.angular_velocity[2]
-         << ',' << s.angular_speed << '\n';
+         << s.turned_degrees << ',' << s.roll_x_degrees << ',' << s.pitch_y_degrees << ','
+         << s.yaw_z_degrees << ',' << p.velocity[0] << ',' << p.velocity[1] << ',' << p.velocity[2]
+         << ',' << s.speed << ',' << p.angular_velocity[0] << ',' << p.angular_velocity[1] << ','
+         << p.angular_velocity[2] << ',' << s.angular_speed << '\n';
   }
   io::write_file_atomically(path, text.str());
 }
@@ -99,7 +103,7 @@ void write_body_summary_csv(const std::string& path,
                             const std::vector<BodyMotionSummary>& summaries) {
   std::ostringstream text;
   text << "body,name,x0,y0,z0,x1,y1,z1,final_displacement,maximum_displacement,path_length,"
-          "maximum_speed,final_rotation_deg,maximum_rotation_deg,maximum_angular_speed\n"
+          "maximum_speed,final_rotation_deg,maximum_rotation_deg,turned_deg,maximum_angular_speed\n"
        << std::setprecision(10);
   for (const BodyMotionSummary& s : summaries) {
     std::string name = s.name;
@@ -107,8 +111,8 @@ void write_body_summary_csv(const std::string& path,
     text << s.body << ',' << name << ',' << s.start[0] << ',' << s.start[1] << ',' << s.start[2]
          << ',' << s.end[0] << ',' << s.end[1] << ',' << s.end[2] << ',' << s.final_displacement
          << ',' << s.maximum_displacement << ',' << s.path_length << ',' << s.maximum_speed << ','
-         << s.final_rotation_degrees << ',' << s.maximum_rotation_degrees << ','
-         << s.maximum_angular_speed << '\n';
+         << s.final_rotation_degrees << ',' << s.maximum_rotation_degrees << ',' << s.turned_degrees
+         << ',' << s.maximum_angular_speed << '\n';
   }
   io::write_file_atomically(path, text.str());
 }
@@ -126,7 +130,7 @@ std::string format_body_summary(const std::vector<BodyMotionSummary>& summaries)
          << (s.name.empty() ? std::string("-") : s.name.substr(0, 15)) << std::right
          << std::setprecision(4) << std::setw(12) << s.final_displacement << std::setw(12)
          << s.maximum_displacement << std::setw(12) << s.path_length << std::setw(13)
-         << s.maximum_speed << std::setprecision(2) << std::setw(12) << s.final_rotation_degrees
+         << s.maximum_speed << std::setprecision(2) << std::setw(12) << s.turned_degrees
          << std::setprecision(4) << std::setw(14) << s.maximum_angular_speed << "\n";
   }
   return text.str();

@@ -45,6 +45,13 @@ inline double rotation_angle(const Quaternion& q) {
   return 2.0 * std::atan2(vector_length({q[1], q[2], q[3]}), std::abs(q[0]));
 }
 
+// The angle (radians, in [0, pi]) of the rotation that takes orientation a to orientation b:
+// the angle of conj(a) b, 2 acos(|a . b|).
+inline double angle_between(const Quaternion& a, const Quaternion& b) {
+  const double cosine = std::abs(a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]);
+  return 2.0 * std::acos(std::min(1.0, cosine));
+}
+
 // Euler angles of the z-y-x (yaw-pitch-roll) convention, radians: the rotation is
 // R = Rz(yaw) Ry(pitch) Rx(roll). Roll and yaw in (-pi, pi], pitch in [-pi/2, pi/2].
 struct EulerAngles {

@@ -111,6 +111,9 @@ TEST_CASE("bodies: a steady spin about z gives an unwrapped yaw and the folded r
   CHECK_THAT(summary.final_displacement, WithinAbs(std::hypot(2.0, 10.0), 1e-9));
   CHECK_THAT(summary.maximum_rotation_degrees, WithinAbs(180.0, 1.0));  // passes 180 at 6.28 s
   CHECK(summary.path_length > summary.final_displacement);
+  // Turned: the whole 0.5 rad/s x 10 s = 286.5 degrees, past the folded 180.
+  CHECK_THAT(summary.turned_degrees, WithinAbs(0.5 * 10.0 * 180.0 / kPi, 1e-6));
+  CHECK_THAT(spinning.samples[50].turned_degrees, WithinAbs(0.5 * 5.0 * 180.0 / kPi, 1e-6));
 }
 
 TEST_CASE("bodies: poses between output times are interpolated (slerp), outside are refused",
