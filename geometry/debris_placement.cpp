@@ -111,9 +111,11 @@ DebrisPlacementResult place_debris(const std::vector<DebrisShape>& shapes,
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return rocks[a].volume > rocks[b].volume; });
-  std::vector<double> radii(rocks.size());
-  for (std::size_t i = 0; i < rocks.size(); ++i)
+  std::vector<double> radii(rocks.size()), inner_radii(rocks.size());
+  for (std::size_t i = 0; i < rocks.size(); ++i) {
     radii[i] = shapes[rocks[i].shape].bounding_radius * rocks[i].size;
+    inner_radii[i] = shapes[rocks[i].shape].inner_radius * rocks[i].size;
+  }
   std::vector<double> sorted_radii = radii;
   std::nth_element(sorted_radii.begin(), sorted_radii.begin() + sorted_radii.size() / 2,
                    sorted_radii.end());
@@ -122,7 +124,7 @@ DebrisPlacementResult place_debris(const std::vector<DebrisShape>& shapes,
 
   RandomStream random(request.seed);
   std::vector<IndexBox> boxes;
-  std::vector<double> placed_radii;
+  std::vector<double> placed_radii, placed_inner_radii;
   std::vector<std::uint32_t> stamps;
   std::uint32_t stamp = 0;
   std::vector<std::uint32_t> neighbours;
@@ -152,13 +154,17 @@ DebrisPlacementResult place_debris(const std::vector<DebrisShape>& shapes,
       if (!fits) continue;
       const double radius = radii[drawn];
       neighbours.clear();
+      bool certain_overlap = false;  // the inner balls intersect: no lattice test needed
       if (stamps.size() < result.rocks.size() + 1) stamps.resize(2 * result.rocks.size() + 16, 0);
       ++stamp;
       grid.query(centre, radius + clearance_distance, stamps, stamp, [&](std::uint32_t other) {
         const double reach = radius + placed_radii[other] + clearance_distance;
-        if ((result.rocks[other].centre - centre).squaredNorm() <= reach * reach)
-          neighbours.push_back(other);
+        const double distance_squared = (result.rocks[other].centre - centre).squaredNorm();
+        if (distance_squared <= reach * reach) neighbours.push_back(other);
+        const double inner = inner_radii[drawn] + placed_inner_radii[other];
+        if (distance_squared < inner * inner) certain_overlap = true;
       });
+      if (certain_overlap) continue;
       Mesh mesh;
       mesh.triangles = shape.mesh.triangles;
       mesh.vertices.reserve(shape.mesh.vertices.size());
@@ -172,22 +178,28 @@ DebrisPlacementResult place_debris(const std::vector<DebrisShape>& shapes,
       if (request.region_contains &&
           !std::all_of(points.begin(), points.end(), request.region_contains))
         continue;
+      // Fast rejection (most failed trials in a crowded region): a point of the trial rock that
+      // is itself a point of a neighbour, before the dilation that the clearance needs.
+      const auto hits_neighbour = [&](const std::vector<LatticeIndex>& candidates) {
+        for (const std::uint32_t neighbour : neighbours) {
+          const PlacedRock& other = result.rocks[neighbour];
+          const IndexBox& box = boxes[neighbour];
+          for (const LatticeIndex& point : candidates) {
+            if (box.contains(point) &&
+                std::binary_search(other.points.begin(), other.points.end(), point, lattice_order))
+              return true;
+          }
+        }
+        return false;
+      };
+      if (hits_neighbour(points)) continue;
       bool free = true;
       if (!neighbours.empty() || request.blocked) {
         const std::vector<LatticeIndex> reach = dilated_points(points, request.clearance_points);
         if (request.blocked) free = std::none_of(reach.begin(), reach.end(), request.blocked);
-        if (free && !neighbours.empty()) ++result.exact_checks;
-        for (std::size_t n = 0; free && n < neighbours.size(); ++n) {
-          const PlacedRock& other = result.rocks[neighbours[n]];
-          const IndexBox& box = boxes[neighbours[n]];
-          for (const LatticeIndex& point : reach) {
-            if (!box.contains(point)) continue;
-            if (std::binary_search(other.points.begin(), other.points.end(), point,
-                                   lattice_order)) {
-              free = false;
-              break;
-            }
-          }
+        if (free && !neighbours.empty()) {
+          ++result.exact_checks;
+          free = !hits_neighbour(reach);
         }
       }
       if (!free) continue;
@@ -198,6 +210,7 @@ DebrisPlacementResult place_debris(const std::vector<DebrisShape>& shapes,
       placed_rock.points = std::move(points);
       boxes.push_back(index_box(placed_rock.points));
       placed_radii.push_back(radius);
+      placed_inner_radii.push_back(inner_radii[drawn]);
       grid.insert(static_cast<std::uint32_t>(result.rocks.size()), centre, radius);
       result.rocks.push_back(std::move(placed_rock));
       placed = true;

@@ -7,6 +7,12 @@
 
 namespace scree::geometry {
 
+namespace {
+// Draws that may still fill the gap left below an interval's target by rocks too large for it
+// before the next interval begins (see the header).
+constexpr int kGapDraws = 16;
+}  // namespace
+
 std::vector<DrawnRock> sample_debris_by_mass(const DebrisSamplingRequest& request) {
   if (!(request.total_mass > 0) || !(request.density > 0))
     throw std::invalid_argument("debris sampling: the total mass and density must be positive");
@@ -25,6 +31,7 @@ std::vector<DrawnRock> sample_debris_by_mass(const DebrisSamplingRequest& reques
     const double target = request.total_mass * points[i].fraction_finer;     // cumulative
     const double ratio = low / high;
     const double reach = 1.0 - ratio * ratio * ratio;  // 1 - (d_i / d_i+1)^3
+    int misses = 0;  // consecutive draws that would overshoot the cumulative target
     for (;;) {
       DrawnRock rock;
       rock.shape = static_cast<std::uint32_t>(random.index(shape_count));
@@ -33,7 +40,11 @@ std::vector<DrawnRock> sample_debris_by_mass(const DebrisSamplingRequest& reques
       if (rock.size > high) rock.size = high;  // round-off at u -> 1
       rock.volume = request.volume_per_size_cubed[rock.shape] * rock.size * rock.size * rock.size;
       rock.mass = request.density * rock.volume;
-      if (drawn_mass + 0.5 * rock.mass > target) break;  // closer to the target without it
+      if (drawn_mass + rock.mass > target) {  // it would overshoot the cumulative target
+        if (++misses >= kGapDraws) break;
+        continue;
+      }
+      misses = 0;
       drawn_mass += rock.mass;
       rocks.push_back(rock);
       if (rocks.size() > request.maximum_rocks) {

@@ -2,12 +2,15 @@
 //
 // Each sieve interval (d_i, d_i+1] gets its share of the mass, (P(d_i+1) - P(d_i)) M. Rocks are
 // drawn in it, each with a shape chosen uniformly among the shapes and a size from the
-// interval's own distribution, until its share is met: a rock is kept while the cumulative mass
-// drawn so far plus half the rock stays at or below the cumulative target P(d_i+1) M (the
-// closer of "with" and "without" it); the first rock that would overshoot more is not kept and
-// the next interval begins, its target being cumulative, so a shortfall or excess carries over
-// instead of accumulating. The cumulative mass curve at each sieve is therefore off by at most
-// half of one rock of the interval below it.
+// interval's own distribution, until its share is met: a rock is kept when the cumulative mass
+// drawn so far plus the rock stays at or below the cumulative target P(d_i+1) M; a rock that
+// would overshoot is not kept, and after 16 such draws in a row the next interval begins (the
+// last draws fill the gap with the interval's smaller rocks). Its target being cumulative, a
+// shortfall carries over to the next interval instead of accumulating, and nothing overshoots:
+// the mass below each sieve is short of its target by less than one rock of the interval
+// below it, usually by a fraction of its smallest. (Keeping a rock whenever it brings the total
+// closer to the target instead lets the last interval overshoot by half its largest rock, which
+// shifts the whole normalized curve: measured 0.02 on a Fuller curve of 5,000 rocks.)
 //
 // Sizes within an interval: the curve spreads mass uniformly in log d there, so the mass
 // density is proportional to 1/d; a rock's mass grows as d^3, so sizes are drawn from the count

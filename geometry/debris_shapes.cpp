@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "geometry/debris_placement.hpp"
+#include "geometry/debris_rasterize.hpp"
 #include "geometry/grain_size_curve.hpp"
 #include "geometry/mesh_mass_properties.hpp"
 
@@ -37,6 +39,19 @@ DebrisShape make_debris_shape(const Mesh& mesh, const std::string& name,
   for (Eigen::Vector3d& vertex : shape.mesh.vertices) {
     vertex *= scale;
     radius = std::max(radius, vertex.norm());
+  }
+  // The centre of mass inside? The unit lattice whose point (0, 0, 0) is the origin.
+  const std::vector<LatticeIndex> inside =
+      lattice_points_inside_closed_mesh(shape.mesh, Lattice{1.0, Eigen::Vector3d::Constant(-0.5)});
+  if (std::binary_search(inside.begin(), inside.end(), LatticeIndex{0, 0, 0}, lattice_order)) {
+    double inner = radius;
+    for (const Triangle& t : shape.mesh.triangles) {
+      const Eigen::Vector3d& a = shape.mesh.vertices[t[0]];
+      const Eigen::Vector3d normal =
+          (shape.mesh.vertices[t[1]] - a).cross(shape.mesh.vertices[t[2]] - a);
+      if (normal.norm() > 0) inner = std::min(inner, std::abs(normal.dot(a)) / normal.norm());
+    }
+    shape.inner_radius = inner;
   }
   shape.volume_per_size_cubed = properties.volume * scale * scale * scale;
   shape.bounding_radius = radius;

@@ -25,6 +25,10 @@ struct DebrisShape {
   Mesh mesh;                         ///< normalized: size measure 1, centre of mass at 0
   double volume_per_size_cubed = 0;  ///< the normalized mesh's volume
   double bounding_radius = 0;        ///< largest vertex distance from the origin, normalized
+  /// A ball about the origin inside the rock, normalized: the smallest distance from the origin
+  /// to a face's plane (at most the distance to the surface, so the ball holds no surface
+  /// point), or 0 when the centre of mass lies outside the rock.
+  double inner_radius = 0;
   /// The normalized mesh's extents along its principal axes, sorted (largest first).
   std::array<double, 3> extents = {0, 0, 0};
 };
