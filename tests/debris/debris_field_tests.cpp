@@ -193,6 +193,26 @@ TEST_CASE("a region too small says what was placed", "[debris][field]") {
   CHECK(warnings[0].find("could not hold") != std::string::npos);
 }
 
+TEST_CASE("cases/debrisflow builds: a small dam break carrying a debris field", "[debris][case]") {
+  const std::string path = std::string(SCREE_SOURCE_DIR) + "/cases/debrisflow/case.xml";
+  const GeneratedCase generated = build_case(read_case_xml(path));
+  REQUIRE(generated.statistics.debris.size() == 1);
+  const DebrisReport& report = generated.statistics.debris[0];
+  std::cout << "cases/debrisflow: " << generated.data.particles.particle_count << " particles, "
+            << report.placed_count << " rocks, largest deviation " << report.deviation_placed
+            << "\n";
+  CHECK(generated.data.particles.particle_count < 100000);  // runs on a 2-core CPU
+  CHECK(report.placed_count >= 20);
+  CHECK(report.unplaced_count == 0);
+  CHECK(report.deviation_placed <= 0.02);
+  REQUIRE(generated.data.materials);
+  CHECK(generated.data.materials->wall_material == "concrete");
+  CHECK(generated.data.materials->find("granite") != nullptr);
+  REQUIRE(generated.data.bodies);
+  CHECK(generated.data.bodies->bodies.size() == report.placed_count);
+  CHECK(generated.data.bodies->bodies.front().density == 2650);  // granite's, from the library
+}
+
 TEST_CASE("bad <debris> elements are errors naming line and fix", "[debris][field][errors]") {
   const auto error = [](const std::string& attributes, const std::string& says) {
     const std::string xml =
