@@ -21,6 +21,9 @@ if(TARGET scree_gencase_core)
   list(APPEND scree_fuzz_targets case_xml)
   set(scree_fuzz_case_xml_source fuzz_case_xml.cpp)
   set(scree_fuzz_case_xml_libraries scree_gencase_core)
+  list(APPEND scree_fuzz_targets materials_xml)
+  set(scree_fuzz_materials_xml_source fuzz_materials_xml.cpp)
+  set(scree_fuzz_materials_xml_libraries scree_gencase_core)
   list(APPEND scree_fuzz_libraries scree_gencase_core)
 endif()
 
@@ -54,6 +57,20 @@ elseif(SCREE_FUZZ)
     message(STATUS "Scree: no mesh fuzz targets (assimp, CGAL or Eigen not found)")
   endif()
 endif()
+# The grain-size CSV reader: geometry's library, or its one source in the fuzz build.
+if(TARGET scree_geometry)
+  set(scree_fuzz_grain_size_csv_libraries scree_geometry)
+elseif(SCREE_FUZZ AND EXISTS ${PROJECT_SOURCE_DIR}/geometry/grain_size_curve.cpp)
+  add_library(scree_fuzz_grain_size_curve STATIC ${PROJECT_SOURCE_DIR}/geometry/grain_size_curve.cpp)
+  target_include_directories(scree_fuzz_grain_size_curve PUBLIC ${PROJECT_SOURCE_DIR})
+  set(scree_fuzz_grain_size_csv_libraries scree_fuzz_grain_size_curve)
+endif()
+if(scree_fuzz_grain_size_csv_libraries)
+  list(APPEND scree_fuzz_targets grain_size_csv)
+  set(scree_fuzz_grain_size_csv_source fuzz_grain_size_csv.cpp)
+  list(APPEND scree_fuzz_libraries ${scree_fuzz_grain_size_csv_libraries})
+endif()
+
 if(scree_fuzz_have_mesh)
   list(APPEND scree_fuzz_targets mesh_import mesh)
   set(scree_fuzz_mesh_import_source fuzz_mesh_import.cpp)
@@ -93,5 +110,6 @@ else()
   target_compile_definitions(fuzz_corpus_tests PRIVATE
     SCREE_FUZZ_DIRECTORY="${CMAKE_CURRENT_SOURCE_DIR}"
     $<$<BOOL:${scree_fuzz_have_mesh}>:SCREE_FUZZ_HAVE_MESH=1>
+    $<$<BOOL:${scree_fuzz_grain_size_csv_libraries}>:SCREE_FUZZ_HAVE_GRAIN_SIZE_CSV=1>
     $<$<TARGET_EXISTS:scree_gencase_core>:SCREE_FUZZ_HAVE_CASE_XML=1>)
 endif()

@@ -52,6 +52,10 @@ TEST_CASE("The fuzz corpus replays through every target without a crash", "[fuzz
     {"frame", scree::fuzz::fuzz_frame},
 #if defined(SCREE_FUZZ_HAVE_CASE_XML)
     {"case_xml", scree::fuzz::fuzz_case_xml},
+    {"materials_xml", scree::fuzz::fuzz_materials_xml},
+#endif
+#if defined(SCREE_FUZZ_HAVE_GRAIN_SIZE_CSV)
+    {"grain_size_csv", scree::fuzz::fuzz_grain_size_csv},
 #endif
 #if defined(SCREE_FUZZ_HAVE_MESH)
     {"mesh_import", scree::fuzz::fuzz_mesh_import},

@@ -21,6 +21,10 @@ int fuzz_body_table(const std::uint8_t* data, std::size_t size);
 int fuzz_material_table(const std::uint8_t* data, std::size_t size);
 // A frame file (decode_frame), then every field copied out as its declared type.
 int fuzz_frame(const std::uint8_t* data, std::size_t size);
+// The materials XML (gencase's parse_materials_xml).
+int fuzz_materials_xml(const std::uint8_t* data, std::size_t size);
+// The grain-size curve CSV (geometry's parse_grain_size_csv) and the statistics read off it.
+int fuzz_grain_size_csv(const std::uint8_t* data, std::size_t size);
 // Mesh bytes (STL, OBJ or PLY, chosen by the first byte) through assimp import; fuzz_mesh adds
 // the CGAL checks and repairs. Only built where geometry/ builds (assimp, CGAL).
 int fuzz_mesh_import(const std::uint8_t* data, std::size_t size);
