@@ -213,6 +213,50 @@ TEST_CASE("cases/debrisflow builds: a small dam break carrying a debris field", 
   CHECK(generated.data.bodies->bodies.front().density == 2650);  // granite's, from the library
 }
 
+TEST_CASE("scanned shapes and a mesh region", "[debris][field][scans]") {
+  const std::string scans = std::string(SCREE_SHARED_DIR) + "/data/scans/";
+  if (!fs::exists(scans + "stone_E22_m.ply") || !fs::exists(scans + "boulder_SP2A.stl")) {
+    WARN("SKIPPED: the scans of ../shared/data/scans are absent");
+    return;
+  }
+  // The region: a closed box mesh written here (x in [0.05, 0.6], full width, up to 0.2 m).
+  const fs::path folder = fs::temp_directory_path() / "scree_debris_region_test";
+  fs::create_directories(folder);
+  {
+    std::ofstream region(folder / "region.obj");
+    region << "v 0.05 0 0\nv 0.6 0 0\nv 0.6 0.4 0\nv 0.05 0.4 0\n"
+              "v 0.05 0 0.2\nv 0.6 0 0.2\nv 0.6 0.4 0.2\nv 0.05 0.4 0.2\n"
+              "f 1 3 2\nf 1 4 3\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\n"
+              "f 2 3 7\nf 2 7 6\nf 3 4 8\nf 3 8 7\nf 4 1 5\nf 4 5 8\n";
+  }
+  std::string xml = field_case("9", "shapes=\"" + scans + "stone_E22_m.ply " + scans +
+                                        "boulder_SP2A.stl\" shape_units=\"m\"");
+  xml.replace(xml.find("region_min=\"0.05 0 0\" region_max=\"0.6 0.4 0.2\""), 46,
+              "region=\"" + (folder / "region.obj").string() + "\" region_units=\"m\"");
+  xml.replace(xml.find("fraction=\"0.3\""), 14, "fraction=\"0.15\"");
+  const GeneratedCase generated = build_case(parse_case_xml(xml, "scans.xml"));
+  const DebrisReport& report = generated.statistics.debris[0];
+  REQUIRE(report.shapes.size() == 2);
+  CHECK(report.placed_count >= 50);
+  CHECK(report.unplaced_count == 0);
+  CHECK(report.region_volume == Approx(0.55 * 0.4 * 0.2));
+  CHECK(report.deviation_placed <= 0.02);
+  bool both_shapes_used[2] = {false, false};
+  for (const DebrisRockRow& rock : report.rocks) both_shapes_used[rock.shape] = true;
+  CHECK(both_shapes_used[0]);
+  CHECK(both_shapes_used[1]);
+  // Every rock particle inside the region mesh (a box here, so checked by coordinates).
+  const auto positions = generated.data.particles.get_field<double>("position", 3);
+  const auto kinds = generated.data.particles.get_field<std::uint32_t>("kind", 1);
+  std::size_t outside = 0;
+  for (std::size_t p = 0; p < kinds.size(); ++p) {
+    if (scree::particle_type(kinds[p]) != scree::ParticleType::body) continue;
+    if (positions[3 * p] < 0.05 || positions[3 * p] > 0.6 || positions[3 * p + 2] > 0.2) ++outside;
+  }
+  CHECK(outside == 0);
+  fs::remove_all(folder);
+}
+
 TEST_CASE("bad <debris> elements are errors naming line and fix", "[debris][field][errors]") {
   const auto error = [](const std::string& attributes, const std::string& says) {
     const std::string xml =
