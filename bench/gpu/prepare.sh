@@ -11,7 +11,8 @@ cd "$(dirname "$0")/../.."
 build=${1:-build-gpu}
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSCREE_SOLVER_ONLY=ON \
   "-DSCREE_TEST_DIRECTORIES=solver;gpu" > /tmp/scree-gpu-configure.log
-cmake --build "$build" --target scree-solver gpu_parity_tests gpu_memory_tests gpu_validation_tests -j2
+cmake --build "$build" --target scree-solver gpu_parity_tests gpu_memory_tests \
+  gpu_body_parity_tests gpu_validation_tests -j2
 cmake -S . -B "$build-gencase" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSCREE_WITH_CUDA=OFF \
   -DSCREE_WITH_GEOMETRY=OFF -DSCREE_WITH_POSTPROC=OFF -DSCREE_TEST_DIRECTORIES=solver \
   > /tmp/scree-gpu-gencase-configure.log

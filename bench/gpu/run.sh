@@ -10,7 +10,11 @@
 #   SCREE_BENCH_STEPS   steps per resolution, in the same order (default "200 150 100": no output
 #                       frame falls inside the timed loop)
 #   SCREE_BENCH_TESTS   0 skips the tests
-#   SCREE_BENCH_SANITIZE  1 also runs a small parity test under compute-sanitizer memcheck
+#   SCREE_BENCH_VALIDATION  0 skips gpu_validation_tests (minutes) but runs the other tests
+#   SCREE_BENCH_BASELINE  another scree-solver binary (e.g. one built at an earlier commit): each
+#                       resolution runs with it too, on the same case, for a before/after table
+#   SCREE_BENCH_SANITIZE  1 also runs two small parity tests (fluid, bodies) under
+#                       compute-sanitizer memcheck
 set -uo pipefail
 cd "$(dirname "$0")/../.."
 build=${1:-build-gpu}
@@ -36,20 +40,24 @@ if [ "${SCREE_BENCH_TESTS:-1}" != 0 ]; then
   "$tools/scree-gencase" cases/dambreak3d/case.xml "$work/cases/dambreak3d" --dp 0.02 --quiet &&
     "$tools/scree-gencase" cases/hydrostatic2d/case.xml "$work/cases/hydrostatic2d" --quiet ||
     status=1
-  for test in gpu_memory_tests gpu_parity_tests; do
+  for test in gpu_memory_tests gpu_body_parity_tests gpu_parity_tests; do
     echo "== $test"
     SCREE_GPU_CASES="$work/cases" "$build/tests/gpu/$test" --durations yes 2>&1 |
       tee "$out/$test.log" || status=1
   done
-  echo "== gpu_validation_tests (tests/validation with --backend gpu)"
-  mkdir -p "$work/validation"
-  (cd "$work/validation" && SCREE_SOURCE_DIR="$OLDPWD" SCREE_GENCASE="$OLDPWD/$tools/scree-gencase" \
-    SCREE_SOLVER="$OLDPWD/$build/solver/scree-solver" "$OLDPWD/$build/tests/gpu/gpu_validation_tests" \
-    --durations yes) 2>&1 | tee "$out/gpu_validation_tests.log" || status=1
+  if [ "${SCREE_BENCH_VALIDATION:-1}" != 0 ]; then
+    echo "== gpu_validation_tests (tests/validation with --backend gpu)"
+    mkdir -p "$work/validation"
+    (cd "$work/validation" && SCREE_SOURCE_DIR="$OLDPWD" SCREE_GENCASE="$OLDPWD/$tools/scree-gencase" \
+      SCREE_SOLVER="$OLDPWD/$build/solver/scree-solver" "$OLDPWD/$build/tests/gpu/gpu_validation_tests" \
+      --durations yes) 2>&1 | tee "$out/gpu_validation_tests.log" || status=1
+  fi
   if [ "${SCREE_BENCH_SANITIZE:-0}" != 0 ]; then  # small cases under compute-sanitizer memcheck
     compute-sanitizer --tool memcheck --error-exitcode 9 "$build/tests/gpu/gpu_parity_tests" \
       "*the same particles are lost*" 2>&1 |
       tail -5 | tee "$out/memcheck.log" || status=1
+    compute-sanitizer --tool memcheck --error-exitcode 9 "$build/tests/gpu/gpu_body_parity_tests" \
+      "*two spheres*" 2>&1 | tail -5 | tee -a "$out/memcheck.log" || status=1
   fi
 fi
 
@@ -61,14 +69,19 @@ for k in "${!dps[@]}"; do
   case_dir="$work/dambreak3d_$dp"
   echo "== dam break dp = $dp: $count steps"
   "$tools/scree-gencase" cases/dambreak3d/case.xml "$case_dir" --dp "$dp" --quiet || { status=1; continue; }
-  SCREE_CUDA_PHASE_TIMES="$work/phases_$dp.txt" "$build/solver/scree-solver" "$case_dir" \
+  solvers=("$build/solver/scree-solver")
+  [ -n "${SCREE_BENCH_BASELINE:-}" ] && solvers=("$SCREE_BENCH_BASELINE" "$build/solver/scree-solver")
+  for solver in "${solvers[@]}"; do
+  label=$([ "$solver" = "${SCREE_BENCH_BASELINE:-}" ] && echo baseline || echo this)
+  rm -rf "$work/run_$dp"
+  SCREE_CUDA_PHASE_TIMES="$work/phases_$dp.txt" "$solver" "$case_dir" \
     "$work/run_$dp" --backend gpu --max-steps "$count" --quiet 2>&1 | tail -3 || status=1
   [ -f "$work/run_$dp/run.json" ] || { status=1; continue; }
-  { echo "== dp $dp run.json"; cat "$work/run_$dp/run.json"; echo "== dp $dp phases";
+  { echo "== dp $dp ($label) run.json"; cat "$work/run_$dp/run.json"; echo "== dp $dp phases";
     cat "$work/phases_$dp.txt"; } >> "$out/details.txt"
-  python3 - "$dp" "$work/run_$dp/run.json" "$work/phases_$dp.txt" >> "$out/table.txt" <<'PY'
+  python3 - "$dp" "$work/run_$dp/run.json" "$work/phases_$dp.txt" "$label" >> "$out/table.txt" <<'PY'
 import json, sys
-dp, run_file, phase_file = sys.argv[1:4]
+dp, run_file, phase_file, label = sys.argv[1:5]
 run = json.load(open(run_file))
 phases = []
 for line in open(phase_file):
@@ -78,8 +91,10 @@ for line in open(phase_file):
 phases.sort(reverse=True)
 shares = " ".join(f"{name} {100 * share:.1f}%" for share, name in phases)
 print(f"{dp:>6} {run['particles_initial']:>10} {run['steps_this_run']:>5} {run['loop_seconds']:>8.3f} "
-      f"{run['particle_steps_per_second']:>10.4g} {run['bytes_per_particle']:>6.1f}  {shares}")
+      f"{run['particle_steps_per_second']:>10.4g} {run['bytes_per_particle']:>6.1f}  "
+      f"{label + ': ' if label != 'this' else ''}{shares}")
 PY
+  done
   rm -rf "$case_dir" "$work/run_$dp"
 done
 

@@ -9,6 +9,11 @@ if(TARGET scree_cuda_backend)
   scree_add_test(NAME gpu_memory_tests LABELS parity
     SOURCES gpu_memory_tests.cpp ${scree_gpu_test_support}
     LIBRARIES scree_solver_app)
+  # Rigid bodies and DCDEM contacts: scenes built in memory with tests/bodies/dem_scene.cpp.
+  scree_add_test(NAME gpu_body_parity_tests LABELS parity
+    SOURCES gpu_body_parity_tests.cpp ${CMAKE_CURRENT_SOURCE_DIR}/../bodies/dem_scene.cpp
+            ${scree_gpu_test_support}
+    LIBRARIES scree_solver_app TIMEOUT 900)
   # With gencase in the build the parity test builds its cases from cases/*/case.xml in memory;
   # without it (SCREE_SOLVER_ONLY) it reads case directories from $SCREE_GPU_CASES.
   if(TARGET scree_gencase_core)

@@ -10,6 +10,10 @@
 // density (80 B; the second one is the sort target, the rates buffer and the half step in turn),
 // kind and id (8 B), four 32-bit sort arrays (16 B; two of them are the kind/id sort targets),
 // one status byte: 105 B, plus 16 B for Verlet's previous velocity/density.
+// Moving rigid bodies (cuda_rigid_bodies.cuh) add their own arrays, allocated by load_bodies:
+// 300 B per body particle (offset, slot, fluid and contact force, contact weight, two sets of 8
+// contact springs) and 684 B per body; their step follows OpenmpBackend::step_symplectic
+// (advance_with_bodies below).
 #include <cuda_runtime.h>
 
 #include <algorithm>
@@ -25,6 +29,7 @@
 
 #include "solver/backend/cuda/cuda_backend.hpp"
 #include "solver/backend/cuda/cuda_check.hpp"
+#include "solver/backend/cuda/cuda_rigid_bodies.cuh"
 #include "solver/backend/cuda/device_buffer.hpp"
 #include "solver/backend/cuda/phase_timer.hpp"
 #include "solver/backend/cuda/step_kernels.cuh"
@@ -127,16 +132,19 @@ class CudaBackend final : public Backend {
     SCREE_CUDA_CHECK(cudaMemset(flags_.data(), 0, count));
   }
 
-  // Moving bodies (their sums, Newton-Euler and DCDEM contacts) run on the CPU backend only in
-  // this version; held in place they are walls, which this backend runs.
+  // Moving bodies (RigidAlgorithm sph or dem) live on the device from here on; held in place
+  // (fixed) they are walls.
   void load_bodies(const bodies::BodySystem& system) override {
-    if (system.body_count() > 0 && system.algorithm != bodies::RigidAlgorithm::fixed) {
+    if (system.body_count() > 0 && system.algorithm != bodies::RigidAlgorithm::fixed &&
+        settings_.step_algorithm != StepAlgorithm::symplectic) {
       throw std::runtime_error(
-          "the case has moving rigid bodies, which the CUDA backend does not run in this version: "
-          "run it with --backend cpu, or hold the bodies in place with RigidAlgorithm=\"fixed\"");
+          "moving rigid bodies need StepAlgorithm=\"symplectic\" (their Newton-Euler update "
+          "follows its predictor and corrector); change StepAlgorithm or set "
+          "RigidAlgorithm=\"fixed\"");
     }
+    bodies_.load(system);
   }
-  void store_bodies(bodies::BodySystem&) const override {}
+  void store_bodies(bodies::BodySystem& system) const override { bodies_.store(system); }
 
   void store(ParticleState& state) const override {
     const std::size_t count = count_;
@@ -168,7 +176,8 @@ class CudaBackend final : public Backend {
   std::size_t particle_count() const override { return count_; }
 
   double bytes_per_particle() const override {
-    return capacity_ > 0 ? static_cast<double>(allocated_bytes_) / static_cast<double>(capacity_)
+    return capacity_ > 0 ? static_cast<double>(allocated_bytes_ + bodies_.allocated_bytes()) /
+                               static_cast<double>(capacity_)
                          : 0.0;
   }
 
@@ -180,7 +189,13 @@ class CudaBackend final : public Backend {
     model.gravity = gravity_at(settings_, time);
     model.density_diffusion.gravity = model.gravity;
     const auto h = static_cast<float>(settings_.smoothing_length);
-    if (settings_.kernel == KernelType::wendland_c2) {
+    if (bodies_.moving()) {
+      if (settings_.kernel == KernelType::wendland_c2) {
+        advance_with_bodies(model, WendlandC2Kernel::make(h, settings_.dimensions), time, report);
+      } else {
+        advance_with_bodies(model, CubicSplineKernel::make(h, settings_.dimensions), time, report);
+      }
+    } else if (settings_.kernel == KernelType::wendland_c2) {
       advance(model, WendlandC2Kernel::make(h, settings_.dimensions), time, step_index, report);
     } else {
       advance(model, CubicSplineKernel::make(h, settings_.dimensions), time, step_index, report);
@@ -294,19 +309,20 @@ class CudaBackend final : public Backend {
     }
     count_ = kept;
     if (kept > 0) SCREE_CUDA_CHECK(cudaMemsetAsync(flags_.data(), 0, kept));
+    if (bodies_.moving()) bodies_.index_members(kind_.data(), id_.data(), count_);
     timer_.mark("reorder");
   }
 
   cuda::DeviceParticleView view(const DeviceBuffer<Vector3d>& positions,
                                 const DeviceBuffer<float4>& velocity_density) const {
     return {positions.data(), velocity_density.data(), kind_.data(),
-            settings_.model.equation_of_state};
+            settings_.model.equation_of_state, id_.data()};
   }
 
   template <class Kernel>
   void advance(const FluidModel& model, const Kernel& kernel, double time, std::uint64_t step_index,
                StepReport& report) {
-    cuda::StepCounters initial{0.0f, 0.0f, 0u, count_};
+    const cuda::StepCounters initial = cuda::initial_step_counters(count_);
     SCREE_CUDA_CHECK(
         cudaMemcpyAsync(counters_.data(), &initial, sizeof(initial), cudaMemcpyHostToDevice));
     if (count_ == 0) {
@@ -349,12 +365,105 @@ class CudaBackend final : public Backend {
     }
   }
 
+  // The symplectic step with moving bodies, as OpenmpBackend::step_symplectic: rates and (with
+  // contacts) the DEM at the start, dt (the contact bound joins it directly or through the
+  // number of DEM sub-steps), body loads, predictor for the particles and half state for the
+  // bodies (their particles placed there), the half-step pass fused with the corrector (body
+  // particles leave their fluid force), with one sub-step the DEM there and the full body step;
+  // otherwise the sub-steps, each a half state, a DEM pass, a commit of the springs and a full
+  // step with the fluid's load held at its half-step value. Last the body particles are placed
+  // at the end state and checked.
+  template <class Kernel>
+  void advance_with_bodies(const FluidModel& model, const Kernel& kernel, double time,
+                           StepReport& report) {
+    using Pose = cuda::CudaRigidBodies::Pose;
+    const cuda::StepCounters initial = cuda::initial_step_counters(count_);
+    SCREE_CUDA_CHECK(
+        cudaMemcpyAsync(counters_.data(), &initial, sizeof(initial), cudaMemcpyHostToDevice));
+    if (count_ == 0) {
+      choose_time_step(settings_, {}, time, report);
+      return;
+    }
+    const CellNeighbourWalker walker{settings_.grid, cell_begin_.data()};
+    const unsigned int blocks = cuda::block_count(count_);
+    const bool contacts = bodies_.contacts();
+    const float body_particle_mass = model.boundary_particle_mass;
+    const Vector3d gravity = to_double(model.gravity);
+    cuda::rates_kernel<<<blocks, cuda::kBlockSize>>>(
+        view(position_, velocity_density_), walker, model, kernel, count_,
+        other_velocity_density_.data(), counters_.data());
+    SCREE_CUDA_CHECK_LAUNCH("rates_kernel");
+    bodies_.start_pass(view(position_, velocity_density_), walker, other_velocity_density_.data(),
+                       body_particle_mass, counters_.data());
+    cuda::StepCounters maxima{};
+    download(&maxima, counters_.data(), 1);
+    timer_.mark("rates");
+    double dt = choose_time_step(
+        settings_, {maxima.maximum_force, maxima.maximum_viscous_rate}, time, report);
+    int substeps = 1;
+    if (contacts) {
+      const double limited = dem_substep_plan(dt, maxima.minimum_contact_time_step,
+                                              bodies_.substeps_max(), substeps);
+      if (limited != dt) report.time_step = limited;
+      dt = limited;
+    }
+    bodies_.sum_loads(Pose::start, true, contacts);
+    const float rho0 = model.equation_of_state.reference_density;
+    cuda::symplectic_predictor_kernel<<<blocks, cuda::kBlockSize>>>(
+        position_.data(), velocity_density_.data(), kind_.data(), count_, dt, rho0,
+        other_position_.data(), other_velocity_density_.data());
+    SCREE_CUDA_CHECK_LAUNCH("symplectic_predictor_kernel");
+    bodies_.half_state(Pose::start, Pose::half, gravity, dt);
+    bodies_.place(Pose::half, kind_.data(), limits_, false, other_position_.data(),
+                  other_velocity_density_.data(), flags_.data(), counters_.data());
+    timer_.mark("predictor");
+    cuda::corrector_kernel<Kernel, true><<<blocks, cuda::kBlockSize>>>(
+        view(other_position_, other_velocity_density_), walker, model, kernel, count_, dt,
+        limits_, position_.data(), velocity_density_.data(), flags_.data(), counters_.data(),
+        bodies_.coupling(body_particle_mass));
+    SCREE_CUDA_CHECK_LAUNCH("corrector_kernel");
+    // With one sub-step the half state's contacts are the step's (the DEM reads the half state,
+    // which the corrector left untouched).
+    if (contacts && substeps == 1) {
+      bodies_.contact_pass(view(other_position_, other_velocity_density_), walker,
+                           static_cast<float>(0.5 * dt), static_cast<float>(dt), counters_.data());
+    }
+    bodies_.sum_loads(Pose::half, true, contacts && substeps == 1);
+    timer_.mark("rates+corrector");
+    if (substeps == 1) {
+      if (contacts) bodies_.commit_history();
+      bodies_.full_step(Pose::start, Pose::half, Pose::end, gravity, dt, true, limits_);
+    } else {
+      // The DEM sub-steps, on the end-state buffers (the DEM sees only walls and bodies).
+      const double substep = dt / substeps;
+      bodies_.copy_states(Pose::start, Pose::substep);
+      for (int k = 0; k < substeps; ++k) {
+        bodies_.half_state(Pose::substep, Pose::half, gravity, substep);
+        bodies_.place(Pose::half, kind_.data(), limits_, false, position_.data(),
+                      velocity_density_.data(), flags_.data(), counters_.data());
+        bodies_.contact_pass(view(position_, velocity_density_), walker,
+                             static_cast<float>(0.5 * substep), static_cast<float>(substep),
+                             counters_.data());
+        bodies_.commit_history();
+        bodies_.sum_loads(Pose::half, false, true);
+        bodies_.full_step(Pose::substep, Pose::half, k + 1 == substeps ? Pose::end : Pose::substep,
+                          gravity, substep, k + 1 == substeps, limits_);
+      }
+    }
+    bodies_.place(Pose::end, kind_.data(), limits_, true, position_.data(),
+                  velocity_density_.data(), flags_.data(), counters_.data());
+    bodies_.finish_step();
+    report.dem_substeps = substeps;
+    timer_.mark("bodies");
+  }
+
   // Reads the step's counters; reports the first non-finite particle, else the flagged ones in
   // index order (as OpenmpBackend::check_particles).
   void report_checks(double time, StepReport& report) {
     if (count_ == 0) return;
     cuda::StepCounters counters{};
     download(&counters, counters_.data(), 1);
+    report.contact_overflow += counters.contact_overflow;
     if (counters.first_non_finite < count_) {
       const std::uint32_t i = counters.first_non_finite;
       Vector3d position;
@@ -415,6 +524,7 @@ class CudaBackend final : public Backend {
   DeviceBuffer<cuda::StepCounters> counters_;
   DeviceBuffer<std::uint32_t> listed_count_;
   cuda::PhaseTimer timer_;
+  cuda::CudaRigidBodies bodies_;
 };
 
 }  // namespace

@@ -5,6 +5,8 @@
 // density packed in one float4 (one 16-byte load per neighbour), and P/rho^2 computed from the
 // density with the very equation of state the CPU backend evaluates into its pressure-term array
 // (TaitEquationOfState::pressure), which saves 4 bytes per particle and one load per neighbour.
+// It is also the `View` of compute_dem_contacts (solver/physics/dem/dem_contacts.hpp), which keys
+// the contact springs by the partner's id.
 #pragma once
 
 #include <cuda_runtime.h>
@@ -22,6 +24,7 @@ struct DeviceParticleView {
   const float4* __restrict__ velocity_density;
   const std::uint32_t* __restrict__ kinds;
   TaitEquationOfState equation_of_state;
+  const std::uint32_t* __restrict__ ids;
 
   __device__ __forceinline__ Vector3d position(std::uint32_t i) const { return positions[i]; }
   __device__ __forceinline__ Vector3f velocity(std::uint32_t i) const {
@@ -35,6 +38,7 @@ struct DeviceParticleView {
     return equation_of_state.pressure(density) / (density * density);
   }
   __device__ __forceinline__ std::uint32_t kind(std::uint32_t i) const { return kinds[i]; }
+  __device__ __forceinline__ std::uint32_t id(std::uint32_t i) const { return ids[i]; }
 };
 
 __device__ __forceinline__ ParticleSnapshot load_snapshot(const Vector3d* positions,
@@ -57,6 +61,16 @@ struct StepCounters {
   float maximum_viscous_rate;      // max_a max_b |h v_ab.r_ab/(r^2+eta^2)|
   std::uint32_t flagged;           // particles that left the domain or the density range
   std::uint32_t first_non_finite;  // lowest index with a NaN/Inf state (n when none)
+  float minimum_contact_time_step;  // min over body particles of the DEM bound (positive)
+  std::uint32_t unused;
+  unsigned long long contact_overflow;  // contacts beyond kContactCapacity in this step
 };
+
+inline StepCounters initial_step_counters(std::uint32_t count) {
+  StepCounters counters{};
+  counters.first_non_finite = count;
+  counters.minimum_contact_time_step = 3.0e38f;  // DemParticleResult's "no contact"
+  return counters;
+}
 
 }  // namespace scree::cuda

@@ -124,7 +124,9 @@ __global__ void __launch_bounds__(kBlockSize)
     const ParticleRates result = compute_fluid_rates(a, particles, walker, model, kernel);
     rates[a] = make_float4(result.acceleration.x, result.acceleration.y, result.acceleration.z,
                            result.density_rate);
-    force = norm(result.acceleration);
+    // Only fluid accelerations bound dt: a body particle's is the fluid's pull on it (its body
+    // moves it), a wall's is zero (as OpenmpBackend::compute_rates).
+    force = is_fluid(particles.kind(a)) ? norm(result.acceleration) : 0.0f;
     viscous_rate = result.maximum_viscous_rate;
   }
   reduce_time_step_inputs(force, viscous_rate, counters);
@@ -160,16 +162,26 @@ __device__ __forceinline__ void record_status(ParticleStatus status, std::uint32
   }
 }
 
+// Where the half-step pass puts the fluid's force on the particles of moving bodies: per member
+// (index id - first_member_id), m_a times the fluid's acceleration of the particle.
+struct BodyCoupling {
+  Vector3f* __restrict__ fluid_force = nullptr;
+  std::uint32_t first_member_id = 0;
+  std::uint32_t member_count = 0;
+  float body_particle_mass = 0.0f;
+};
+
 // Interaction pass at the half step fused with the corrector and the particle checks: thread a
 // reads the half-step state of its neighbours and writes only its own end state into the start
-// buffer, which no other thread reads in this pass.
-template <class Kernel>
+// buffer, which no other thread reads in this pass. With moving bodies (kBodies), a body
+// particle leaves its fluid force per member instead and is checked where its body places it.
+template <class Kernel, bool kBodies = false>
 __global__ void __launch_bounds__(kBlockSize)
     corrector_kernel(DeviceParticleView half_particles, CellNeighbourWalker walker,
                      FluidModel model, Kernel kernel, std::uint32_t count, double dt,
                      ParticleLimits limits, Vector3d* __restrict__ positions,
                      float4* __restrict__ velocity_density, std::uint8_t* __restrict__ flags,
-                     StepCounters* counters) {
+                     StepCounters* counters, BodyCoupling coupling = {}) {
   const std::uint32_t a = blockIdx.x * blockDim.x + threadIdx.x;
   if (a >= count) return;
   const ParticleRates rates = compute_fluid_rates(a, half_particles, walker, model, kernel);
@@ -177,6 +189,15 @@ __global__ void __launch_bounds__(kBlockSize)
   ParticleSnapshot end = symplectic_corrector(
       load_snapshot(positions, velocity_density, a), half_particles.density(a), rates.acceleration,
       rates.density_rate, dt, is_fluid(kind), model.equation_of_state.reference_density);
+  if constexpr (kBodies) {
+    if (particle_type(kind) == ParticleType::body) {
+      const std::uint32_t member = half_particles.id(a) - coupling.first_member_id;
+      if (member < coupling.member_count)
+        coupling.fluid_force[member] = coupling.body_particle_mass * rates.acceleration;
+      store_snapshot(positions, velocity_density, a, end);
+      return;
+    }
+  }
   const ParticleStatus status =
       check_particle(limits, kind, end.position, end.velocity, end.density);
   store_snapshot(positions, velocity_density, a, end);

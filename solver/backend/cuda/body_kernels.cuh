@@ -1,0 +1,228 @@
+// The kernels of moving rigid bodies and DCDEM contacts (CPU: openmp_rigid_bodies.{hpp,cpp} and
+// OpenmpBackend::step_symplectic). Thin loop bodies around the shared HOSTDEVICE physics:
+// compute_dem_contacts (one thread per body particle), member_arm / rigid_member_pose /
+// total_body_load / body_mass_per_contact (physics/bodies/body_loads.hpp), rigid_body_half_state
+// and rigid_body_full_step (one thread per body), wrap_or_check_axis and check_particle.
+// The per-body force and torque sums are a segmented reduction: one warp per body over its
+// contiguous members [member_begin[b], member_begin[b+1]), in double, as the CPU sums them.
+#pragma once
+
+#include <cstdint>
+#include <cub/block/block_reduce.cuh>
+
+#include "solver/backend/cuda/step_kernels.cuh"
+#include "solver/physics/bodies/body_loads.hpp"
+#include "solver/physics/bodies/rigid_body_motion.hpp"
+#include "solver/physics/dem/dem_contacts.hpp"
+
+namespace scree::cuda {
+
+inline constexpr std::uint32_t kNoSlot = 0xffffffffu;
+
+// The device arrays of the body particles ("members", index = id - first_member_id).
+struct MemberArrays {
+  const std::uint32_t* __restrict__ slot = nullptr;  // particle slot after the last sort
+  const Vector3f* __restrict__ offsets = nullptr;    // from the centre, reference orientation
+  Vector3f* __restrict__ fluid_force = nullptr;
+  Vector3f* __restrict__ contact_force = nullptr;
+  float* __restrict__ contact_weight = nullptr;
+  std::uint32_t count = 0;
+};
+
+// Per body.
+struct BodyArrays {
+  const std::uint32_t* __restrict__ member_begin = nullptr;  // body_count + 1
+  const RigidBodyInertia* __restrict__ inertia = nullptr;
+  BodyLoad* __restrict__ fluid_load = nullptr;
+  BodyLoad* __restrict__ contact_load = nullptr;  // also the DEM load kept for the next step
+  float* __restrict__ contact_weight = nullptr;
+  float* __restrict__ mass_per_contact = nullptr;
+  std::uint32_t count = 0;
+};
+
+// After each sort: member -> particle slot (the slots were set to kNoSlot before).
+__global__ void member_slots_kernel(const std::uint32_t* __restrict__ kinds,
+                                    const std::uint32_t* __restrict__ ids, std::uint32_t count,
+                                    std::uint32_t first_member_id, std::uint32_t member_count,
+                                    std::uint32_t* __restrict__ slots) {
+  const std::uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i >= count || particle_type(kinds[i]) != ParticleType::body) return;
+  const std::uint32_t member = ids[i] - first_member_id;
+  if (member < member_count) slots[member] = i;
+}
+
+__device__ __forceinline__ void atomic_min_positive(float* address, float value) {
+  atomicMin(reinterpret_cast<int*>(address), __float_as_int(value));
+}
+
+struct MinimumOperation {
+  __device__ __forceinline__ float operator()(float a, float b) const { return a < b ? a : b; }
+};
+
+// One thread per member. With `rates` (the start pass): the fluid force m_a * dv_a/dt from the
+// rates pass. With `contacts`: compute_dem_contacts at the particle, springs advanced by
+// `spring_dt`, committed into `history_out` with `commit_dt` (< 0: nothing written); the
+// contact time step joins the step's minimum, overflow is counted (CPU: compute_rates and
+// OpenmpRigidBodies::contact_pass).
+__global__ void __launch_bounds__(kBlockSize)
+    member_pass_kernel(DeviceParticleView particles, CellNeighbourWalker walker, DemModel model,
+                       MemberArrays members, const float4* __restrict__ rates,
+                       float body_particle_mass, bool contacts,
+                       const ContactRecord* __restrict__ history_in,
+                       ContactRecord* __restrict__ history_out, float spring_dt, float commit_dt,
+                       StepCounters* counters) {
+  const std::uint32_t m = blockIdx.x * blockDim.x + threadIdx.x;
+  float time_step = 3.0e38f;
+  if (m < members.count) {
+    const std::uint32_t slot = members.slot[m];
+    if (slot == kNoSlot) {  // the particle left the run
+      if (rates) members.fluid_force[m] = {0.0f, 0.0f, 0.0f};
+      if (contacts) {
+        members.contact_force[m] = {0.0f, 0.0f, 0.0f};
+        members.contact_weight[m] = 0.0f;
+        if (commit_dt >= 0.0f) {
+          for (int k = 0; k < kContactCapacity; ++k)
+            history_out[static_cast<std::size_t>(m) * kContactCapacity + k] = ContactRecord{};
+        }
+      }
+    } else {
+      if (rates) {
+        const float4 rate = rates[slot];
+        members.fluid_force[m] = body_particle_mass * Vector3f{rate.x, rate.y, rate.z};
+      }
+      if (contacts) {
+        const std::size_t first = static_cast<std::size_t>(m) * kContactCapacity;
+        const DemParticleResult result =
+            compute_dem_contacts(slot, particles, walker, model, history_in + first,
+                                 history_out + first, spring_dt, commit_dt);
+        members.contact_force[m] = result.force;
+        members.contact_weight[m] = result.contact_weight;
+        time_step = result.time_step;
+        if (result.overflow) atomicAdd(&counters->contact_overflow, 1ull * result.overflow);
+      }
+    }
+  }
+  if (!contacts) return;  // uniform over the launch
+  using BlockReduce = cub::BlockReduce<float, kBlockSize>;
+  __shared__ typename BlockReduce::TempStorage storage;
+  const float block_minimum = BlockReduce(storage).Reduce(time_step, MinimumOperation());
+  if (threadIdx.x == 0 && block_minimum < 3.0e38f)
+    atomic_min_positive(&counters->minimum_contact_time_step, block_minimum);
+}
+
+__device__ __forceinline__ double warp_sum(double value) {
+  for (int offset = 16; offset > 0; offset >>= 1)
+    value += __shfl_down_sync(0xffffffffu, value, offset);
+  return value;
+}
+
+__device__ __forceinline__ Vector3d warp_sum(const Vector3d& value) {
+  return {warp_sum(value.x), warp_sum(value.y), warp_sum(value.z)};
+}
+
+// One warp per body: the member forces of the bodies posed at `states` (torque arms from the
+// offsets) summed into the fluid and contact loads; with contacts also the contact weight and
+// the mass per contact of the next evaluation (OpenmpRigidBodies::sum_loads).
+constexpr int kBodiesPerBlock = kBlockSize / 32;
+
+__global__ void __launch_bounds__(kBlockSize)
+    body_loads_kernel(const RigidBodyState* __restrict__ states, MemberArrays members,
+                      BodyArrays bodies, bool with_fluid, bool with_contacts) {
+  const std::uint32_t b = blockIdx.x * kBodiesPerBlock + threadIdx.x / 32;
+  const int lane = threadIdx.x % 32;
+  if (b >= bodies.count) return;  // whole warps leave together
+  const Quaternion orientation = states[b].orientation;
+  Vector3d fluid_force{0, 0, 0}, fluid_torque{0, 0, 0};
+  Vector3d contact_force{0, 0, 0}, contact_torque{0, 0, 0};
+  double weight = 0.0;
+  const std::uint32_t end = bodies.member_begin[b + 1];
+  for (std::uint32_t m = bodies.member_begin[b] + lane; m < end; m += 32) {
+    const Vector3d arm = member_arm(orientation, members.offsets[m]);
+    if (with_fluid) {
+      const Vector3d force = to_double(members.fluid_force[m]);
+      fluid_force += force;
+      fluid_torque += cross(arm, force);
+    }
+    if (with_contacts) {
+      const Vector3d force = to_double(members.contact_force[m]);
+      contact_force += force;
+      contact_torque += cross(arm, force);
+      weight += members.contact_weight[m];
+    }
+  }
+  if (with_fluid) {
+    fluid_force = warp_sum(fluid_force);
+    fluid_torque = warp_sum(fluid_torque);
+    if (lane == 0) bodies.fluid_load[b] = {fluid_force, fluid_torque};
+  }
+  if (with_contacts) {
+    contact_force = warp_sum(contact_force);
+    contact_torque = warp_sum(contact_torque);
+    weight = warp_sum(weight);
+    if (lane == 0) {
+      bodies.contact_load[b] = {contact_force, contact_torque};
+      bodies.contact_weight[b] = static_cast<float>(weight);
+      bodies.mass_per_contact[b] = body_mass_per_contact(bodies.inertia[b].mass, weight);
+    }
+  }
+}
+
+// One thread per body: the half state of a symplectic (sub-)step from `start` with the loads of
+// `start` (fluid + contact + gravity).
+__global__ void body_half_kernel(const RigidBodyState* __restrict__ start, BodyArrays bodies,
+                                 Vector3d gravity, double dt, RigidBodyState* __restrict__ half) {
+  const std::uint32_t b = blockIdx.x * blockDim.x + threadIdx.x;
+  if (b >= bodies.count) return;
+  const RigidBodyInertia& inertia = bodies.inertia[b];
+  const BodyLoad load =
+      total_body_load(bodies.fluid_load[b], bodies.contact_load[b], inertia.mass, gravity);
+  half[b] = rigid_body_half_state(start[b], inertia, load, dt);
+}
+
+// One thread per body: the full (sub-)step with the loads at `half`; `end` may alias `start`.
+// `wrap`: the last one of the step, whose centres stay inside periodic axes.
+__global__ void body_full_kernel(const RigidBodyState* start, const RigidBodyState* half,
+                                 BodyArrays bodies, Vector3d gravity, double dt, bool wrap,
+                                 ParticleLimits limits, RigidBodyState* end) {
+  const std::uint32_t b = blockIdx.x * blockDim.x + threadIdx.x;
+  if (b >= bodies.count) return;
+  const RigidBodyInertia& inertia = bodies.inertia[b];
+  const BodyLoad load =
+      total_body_load(bodies.fluid_load[b], bodies.contact_load[b], inertia.mass, gravity);
+  RigidBodyState next = rigid_body_full_step(start[b], half[b], inertia, load, dt);
+  if (wrap) {
+    wrap_or_check_axis(next.centre.x, limits.domain_min.x, limits.domain_max.x, limits.periodic[0]);
+    wrap_or_check_axis(next.centre.y, limits.domain_min.y, limits.domain_max.y, limits.periodic[1]);
+    wrap_or_check_axis(next.centre.z, limits.domain_min.z, limits.domain_max.z, limits.periodic[2]);
+  }
+  end[b] = next;
+}
+
+// One thread per member: the body particle placed where its body is, with the rigid velocity
+// (density kept), periodic axes wrapped; `check`: then the particle checks of the step's end.
+__global__ void place_members_kernel(const RigidBodyState* __restrict__ states,
+                                     MemberArrays members, const std::uint32_t* __restrict__ kinds,
+                                     ParticleLimits limits, bool check,
+                                     Vector3d* __restrict__ positions,
+                                     float4* __restrict__ velocity_density,
+                                     std::uint8_t* __restrict__ flags, StepCounters* counters) {
+  const std::uint32_t m = blockIdx.x * blockDim.x + threadIdx.x;
+  if (m >= members.count) return;
+  const std::uint32_t slot = members.slot[m];
+  if (slot == kNoSlot) return;
+  const std::uint32_t kind = kinds[slot];
+  const MemberPose pose = rigid_member_pose(states[particle_body_index(kind)], members.offsets[m]);
+  Vector3d position = pose.position;
+  wrap_or_check_axis(position.x, limits.domain_min.x, limits.domain_max.x, limits.periodic[0]);
+  wrap_or_check_axis(position.y, limits.domain_min.y, limits.domain_max.y, limits.periodic[1]);
+  wrap_or_check_axis(position.z, limits.domain_min.z, limits.domain_max.z, limits.periodic[2]);
+  const float density = velocity_density[slot].w;
+  Vector3f velocity = pose.velocity;
+  ParticleStatus status = ParticleStatus::ok;
+  if (check) status = check_particle(limits, kind, position, velocity, density);
+  positions[slot] = position;
+  velocity_density[slot] = make_float4(velocity.x, velocity.y, velocity.z, density);
+  if (check) record_status(status, slot, flags, counters);
+}
+
+}  // namespace scree::cuda

@@ -1,0 +1,289 @@
+// The rigid bodies of the CUDA backend: the device copy of the BodySystem (body states, inertia,
+// materials, mass per contact, pair table, wall normals, member offsets, contact springs in and
+// out), the member -> slot map, the per-member forces, and the launches of body_kernels.cuh in
+// the order OpenmpRigidBodies and OpenmpBackend::step_symplectic take them. Included by
+// cuda_backend.cu only.
+#pragma once
+
+#include <cuda_runtime.h>
+
+#include <cstdio>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "solver/backend/cuda/body_kernels.cuh"
+#include "solver/backend/cuda/cuda_backend.hpp"
+#include "solver/backend/cuda/device_buffer.hpp"
+#include "solver/bodies/body_system.hpp"
+
+namespace scree::cuda {
+
+// Device bytes per body particle and per body (what CudaRigidBodies allocates).
+inline constexpr std::size_t kBytesPerMember =
+    sizeof(Vector3f) /* offset */ + sizeof(std::uint32_t) /* slot */ +
+    2 * sizeof(Vector3f) /* fluid, contact force */ + sizeof(float) /* weight */ +
+    2 * kContactCapacity * sizeof(ContactRecord) /* springs in, out */;
+inline constexpr std::size_t kBytesPerBody =
+    4 * sizeof(RigidBodyState) /* start, half, end, sub-step */ + sizeof(RigidBodyInertia) +
+    2 * sizeof(BodyLoad) + 3 * sizeof(float) + 2 * sizeof(std::uint32_t);
+
+class CudaRigidBodies {
+ public:
+  // Uploads the system (only moving bodies need the device; fixed ones are walls).
+  void load(const bodies::BodySystem& system) {
+    release();
+    system_ = system;
+    moving_ = system_.body_count() > 0 && system_.algorithm != bodies::RigidAlgorithm::fixed;
+    if (!moving_) return;
+    const std::size_t members = system_.member_count();
+    const std::size_t body_count = system_.body_count();
+    check_memory(members, body_count);
+    try {
+      offsets_.allocate(members, &bytes_);
+      slots_.allocate(members, &bytes_);
+      fluid_force_.allocate(members, &bytes_);
+      contact_force_.allocate(members, &bytes_);
+      member_weight_.allocate(members, &bytes_);
+      history_in_.allocate(members * kContactCapacity, &bytes_);
+      history_out_.allocate(members * kContactCapacity, &bytes_);
+      for (auto* states : {&start_, &half_, &end_, &substep_}) states->allocate(body_count, &bytes_);
+      inertia_.allocate(body_count, &bytes_);
+      fluid_load_.allocate(body_count, &bytes_);
+      contact_load_.allocate(body_count, &bytes_);
+      body_weight_.allocate(body_count, &bytes_);
+      mass_per_contact_.allocate(body_count, &bytes_);
+      material_.allocate(body_count, &bytes_);
+      member_begin_.allocate(body_count + 1, &bytes_);
+      pairs_.allocate(system_.pairs.size(), &bytes_);
+      wall_normals_.allocate(system_.wall_normals.size(), &bytes_);
+    } catch (const std::runtime_error& error) {
+      release();
+      throw CudaOutOfMemoryError(std::string("GPU memory for the rigid bodies: ") + error.what() +
+                                     "; run fewer bodies or coarsen dp",
+                                 0);
+    }
+    upload(offsets_, system_.member_offsets);
+    upload(history_in_, system_.contacts);
+    upload(history_out_, system_.contacts);
+    upload(start_, system_.states);
+    upload(inertia_, system_.inertia);
+    upload(body_weight_, system_.contact_weight);
+    upload(mass_per_contact_, system_.mass_per_contact);
+    upload(material_, system_.material);
+    upload(member_begin_, system_.member_begin);
+    upload(pairs_, system_.pairs);
+    upload(wall_normals_, system_.wall_normals);
+    // The DEM load of the last evaluation starts the predictor; without contacts it is zero.
+    std::vector<BodyLoad> contact(body_count);
+    if (contacts()) {
+      for (std::size_t b = 0; b < body_count; ++b)
+        contact[b] = {system_.dem_force[b], system_.dem_torque[b]};
+    }
+    upload(contact_load_, contact);
+    SCREE_CUDA_CHECK(cudaMemset(fluid_force_.data(), 0, fluid_force_.bytes()));
+    SCREE_CUDA_CHECK(cudaMemset(contact_force_.data(), 0, contact_force_.bytes()));
+    SCREE_CUDA_CHECK(cudaMemset(member_weight_.data(), 0, member_weight_.bytes()));
+    SCREE_CUDA_CHECK(cudaMemset(slots_.data(), 0xff, slots_.bytes()));
+  }
+
+  // The state, DEM loads and springs back into `system` (OpenmpBackend::store_bodies).
+  void store(bodies::BodySystem& system) const {
+    if (system_.body_count() == 0) return;
+    system = system_;
+    if (!moving_) return;
+    download(system.states, start_);
+    if (contacts()) {
+      std::vector<BodyLoad> contact(system.body_count());
+      download(contact, contact_load_);
+      for (std::size_t b = 0; b < contact.size(); ++b) {
+        system.dem_force[b] = contact[b].force;
+        system.dem_torque[b] = contact[b].torque;
+      }
+      download(system.contact_weight, body_weight_);
+      download(system.mass_per_contact, mass_per_contact_);
+      download(system.contacts, history_in_);
+    }
+  }
+
+  bool moving() const { return moving_; }
+  bool contacts() const { return moving_ && system_.algorithm == bodies::RigidAlgorithm::dem; }
+  int substeps_max() const { return system_.substeps_max; }
+  std::size_t allocated_bytes() const { return bytes_; }
+  std::uint32_t member_count() const { return static_cast<std::uint32_t>(system_.member_count()); }
+  std::uint32_t body_count() const { return static_cast<std::uint32_t>(system_.body_count()); }
+
+  // After each sort.
+  void index_members(const std::uint32_t* kinds, const std::uint32_t* ids, std::uint32_t count) {
+    SCREE_CUDA_CHECK(cudaMemsetAsync(slots_.data(), 0xff, slots_.bytes()));
+    if (count == 0) return;
+    member_slots_kernel<<<block_count(count), kBlockSize>>>(
+        kinds, ids, count, system_.first_member_id, member_count(), slots_.data());
+    SCREE_CUDA_CHECK_LAUNCH("member_slots_kernel");
+  }
+
+  BodyCoupling coupling(float body_particle_mass) {
+    return {fluid_force_.data(), system_.first_member_id, member_count(), body_particle_mass};
+  }
+
+  // The start pass's member half: fluid forces from the rates, and (with contacts) the DEM at
+  // the start state, springs not advanced, nothing committed.
+  void start_pass(const DeviceParticleView& view, const CellNeighbourWalker& walker,
+                  const float4* rates, float body_particle_mass, StepCounters* counters) {
+    launch_member_pass(view, walker, rates, body_particle_mass, contacts(), 0.0f, -1.0f,
+                       counters);
+  }
+
+  // The DEM alone (the half-step pass with one sub-step, and every sub-step).
+  void contact_pass(const DeviceParticleView& view, const CellNeighbourWalker& walker,
+                    float spring_dt, float commit_dt, StepCounters* counters) {
+    launch_member_pass(view, walker, nullptr, 0.0f, true, spring_dt, commit_dt, counters);
+  }
+
+  // The springs written by the last committing evaluation become the current ones.
+  void commit_history() { history_in_.swap(history_out_); }
+
+  enum class Pose { start, half, end, substep };
+
+  void sum_loads(Pose pose, bool with_fluid, bool with_contacts) {
+    if (!with_fluid && !with_contacts) return;
+    const unsigned int blocks = (body_count() + kBodiesPerBlock - 1) / kBodiesPerBlock;
+    body_loads_kernel<<<blocks, kBlockSize>>>(states(pose), member_arrays(), body_arrays(),
+                                              with_fluid, with_contacts);
+    SCREE_CUDA_CHECK_LAUNCH("body_loads_kernel");
+  }
+
+  void half_state(Pose from, Pose to, const Vector3d& gravity, double dt) {
+    body_half_kernel<<<block_count(body_count()), kBlockSize>>>(states(from), body_arrays(),
+                                                                gravity, dt, states(to));
+    SCREE_CUDA_CHECK_LAUNCH("body_half_kernel");
+  }
+
+  void full_step(Pose from, Pose half, Pose to, const Vector3d& gravity, double dt, bool wrap,
+                 const ParticleLimits& limits) {
+    body_full_kernel<<<block_count(body_count()), kBlockSize>>>(
+        states(from), states(half), body_arrays(), gravity, dt, wrap, limits, states(to));
+    SCREE_CUDA_CHECK_LAUNCH("body_full_kernel");
+  }
+
+  void place(Pose pose, const std::uint32_t* kinds, const ParticleLimits& limits, bool check,
+             Vector3d* positions, float4* velocity_density, std::uint8_t* flags,
+             StepCounters* counters) {
+    if (member_count() == 0) return;
+    place_members_kernel<<<block_count(member_count()), kBlockSize>>>(
+        states(pose), member_arrays(), kinds, limits, check, positions, velocity_density, flags,
+        counters);
+    SCREE_CUDA_CHECK_LAUNCH("place_members_kernel");
+  }
+
+  // The end state becomes the next step's start.
+  void finish_step() { start_.swap(end_); }
+
+  void copy_states(Pose from, Pose to) {
+    SCREE_CUDA_CHECK(cudaMemcpyAsync(states(to), states(from), start_.bytes(),
+                                     cudaMemcpyDeviceToDevice));
+  }
+
+ private:
+  template <class T>
+  static void upload(DeviceBuffer<T>& device, const std::vector<T>& host) {
+    if (host.empty()) return;
+    SCREE_CUDA_CHECK(
+        cudaMemcpy(device.data(), host.data(), host.size() * sizeof(T), cudaMemcpyHostToDevice));
+  }
+  template <class T>
+  static void download(std::vector<T>& host, const DeviceBuffer<T>& device) {
+    host.resize(device.size());
+    if (host.empty()) return;
+    SCREE_CUDA_CHECK(
+        cudaMemcpy(host.data(), device.data(), host.size() * sizeof(T), cudaMemcpyDeviceToHost));
+  }
+
+  static void check_memory(std::size_t members, std::size_t body_count) {
+    const std::size_t need = members * kBytesPerMember + body_count * kBytesPerBody + (1 << 20);
+    std::size_t free_bytes = 0, total_bytes = 0;
+    SCREE_CUDA_CHECK(cudaMemGetInfo(&free_bytes, &total_bytes));
+    const std::size_t reserve = std::max<std::size_t>(total_bytes / 50, std::size_t{256} << 20);
+    if (need + reserve > free_bytes) {
+      char text[512];
+      std::snprintf(text, sizeof(text),
+                    "GPU out of memory: %zu bodies with %zu body particles need %.2f GiB "
+                    "(%zu bytes per body particle, %zu per body) but %.2f GiB are free; run "
+                    "fewer bodies, coarsen dp or run on the CPU backend",
+                    body_count, members, need / (1024.0 * 1024 * 1024), kBytesPerMember,
+                    kBytesPerBody, free_bytes / (1024.0 * 1024 * 1024));
+      throw CudaOutOfMemoryError(text, 0);
+    }
+  }
+
+  void launch_member_pass(const DeviceParticleView& view, const CellNeighbourWalker& walker,
+                          const float4* rates, float body_particle_mass, bool contacts,
+                          float spring_dt, float commit_dt, StepCounters* counters) {
+    if (member_count() == 0) return;
+    member_pass_kernel<<<block_count(member_count()), kBlockSize>>>(
+        view, walker, dem_model(), member_arrays(), rates, body_particle_mass, contacts,
+        history_in_.data(), history_out_.data(), spring_dt, commit_dt, counters);
+    SCREE_CUDA_CHECK_LAUNCH("member_pass_kernel");
+  }
+
+  DemModel dem_model() const {
+    DemModel model = system_.dem_model();
+    model.pairs = pairs_.data();
+    model.body_material = material_.data();
+    model.body_mass_per_contact = mass_per_contact_.data();
+    model.wall_normals = wall_normals_.data();
+    return model;
+  }
+
+  MemberArrays member_arrays() const {
+    return {slots_.data(),         offsets_.data(),       fluid_force_.data(),
+            contact_force_.data(), member_weight_.data(), member_count()};
+  }
+
+  BodyArrays body_arrays() const {
+    return {member_begin_.data(),  inertia_.data(),          fluid_load_.data(),
+            contact_load_.data(),  body_weight_.data(),      mass_per_contact_.data(),
+            body_count()};
+  }
+
+  RigidBodyState* states(Pose pose) const {
+    switch (pose) {
+      case Pose::start: return start_.data();
+      case Pose::half: return half_.data();
+      case Pose::end: return end_.data();
+      default: return substep_.data();
+    }
+  }
+
+  void release() {
+    for (auto* buffer : {&offsets_, &fluid_force_, &contact_force_}) buffer->release();
+    for (auto* buffer : {&slots_, &material_, &member_begin_}) buffer->release();
+    member_weight_.release();
+    body_weight_.release();
+    mass_per_contact_.release();
+    history_in_.release();
+    history_out_.release();
+    for (auto* states : {&start_, &half_, &end_, &substep_}) states->release();
+    inertia_.release();
+    fluid_load_.release();
+    contact_load_.release();
+    pairs_.release();
+    wall_normals_.release();
+    moving_ = false;
+  }
+
+  bodies::BodySystem system_;  // host copy: what the device does not change
+  bool moving_ = false;
+  std::size_t bytes_ = 0;
+  DeviceBuffer<Vector3f> offsets_, fluid_force_, contact_force_;
+  DeviceBuffer<std::uint32_t> slots_, material_, member_begin_;
+  DeviceBuffer<float> member_weight_, body_weight_, mass_per_contact_;
+  DeviceBuffer<ContactRecord> history_in_, history_out_;
+  DeviceBuffer<RigidBodyState> start_, half_, end_, substep_;
+  DeviceBuffer<RigidBodyInertia> inertia_;
+  DeviceBuffer<BodyLoad> fluid_load_, contact_load_;
+  DeviceBuffer<ContactPairParameters> pairs_;
+  DeviceBuffer<Vector3f> wall_normals_;
+};
+
+}  // namespace scree::cuda
