@@ -1,5 +1,6 @@
 #include "solver/bodies/body_system.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -84,6 +85,7 @@ DemModel BodySystem::dem_model() const {
   model.pairs = pairs.data();
   model.body_material = material.data();
   model.body_mass_per_contact = mass_per_contact.data();
+  model.body_time_step_mass = time_step_mass.data();
   model.wall_normals = wall_normals.data();
   model.wall_count = wall_count;
   model.first_member_id = first_member_id;
@@ -196,10 +198,12 @@ BodySystem make_body_system(const io::CaseData& data) {
     system.states.push_back(state);
     system.material.push_back(static_cast<std::uint32_t>(materials.index_of(record.material)));
     system.mass_per_contact.push_back(static_cast<float>(inertia.mass));
+    system.time_step_mass.push_back(static_cast<float>(inertia.mass));
   }
   system.dem_force.assign(records.size(), Vector3d{0, 0, 0});
   system.dem_torque.assign(records.size(), Vector3d{0, 0, 0});
   system.contact_weight.assign(records.size(), 0.0f);
+  system.near_weight.assign(records.size(), 0.0f);
   system.contacts.assign(static_cast<std::size_t>(member_total) * kContactCapacity,
                          ContactRecord{});
   system.wall_normals = compute_wall_normals(
@@ -231,6 +235,7 @@ void add_body_fields(const BodySystem& bodies, io::Frame& frame) {
   frame.add_table_field("body.dem_force", 3, count, force);
   frame.add_table_field("body.dem_torque", 3, count, torque);
   frame.add_table_field("body.contact_weight", 1, count, bodies.contact_weight);
+  frame.add_table_field("body.near_weight", 1, count, bodies.near_weight);
   const std::size_t members = bodies.member_count();
   std::vector<std::uint32_t> partners(members * kContactCapacity);
   std::vector<float> springs(members * kContactCapacity * 3);
@@ -258,6 +263,7 @@ void read_body_fields(const io::Frame& frame, const std::string& source, BodySys
   const auto force = frame.get_field<double>("body.dem_force", 3);
   const auto torque = frame.get_field<double>("body.dem_torque", 3);
   bodies.contact_weight = frame.get_field<float>("body.contact_weight", 1);
+  bodies.near_weight = frame.get_field<float>("body.near_weight", 1);
   for (std::size_t b = 0; b < count; ++b) {
     RigidBodyState& s = bodies.states[b];
     s.centre = {centre[3 * b], centre[3 * b + 1], centre[3 * b + 2]};

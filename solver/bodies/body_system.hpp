@@ -29,6 +29,8 @@ struct BodySystem {
   std::vector<Vector3d> dem_torque;
   std::vector<float> contact_weight;        // particle pairs touching at the last evaluation
   std::vector<float> mass_per_contact;      // mass / max(1, contact_weight)
+  std::vector<float> near_weight;           // particle pairs within 2 dp at the last evaluation
+  std::vector<float> time_step_mass;        // mass / max(1, near_weight): for the step bound
   std::vector<std::uint32_t> material;      // index into material_names
   std::vector<std::uint32_t> member_begin;  // body b owns members [member_begin[b], [b+1])
 

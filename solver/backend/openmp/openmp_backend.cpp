@@ -164,6 +164,7 @@ class OpenmpBackend final : public Backend {
     const CellNeighbourWalker walker{settings_.grid, cell_begin_.data()};
     const bool moving_bodies = bodies_.moving();
     const bool contacts = bodies_.contacts();
+    if (contacts) bodies_.count_pass(view, walker);
     const DemModel dem = bodies_.system().dem_model();
     const float body_particle_mass = model.boundary_particle_mass;
     double maximum_force = 0.0;

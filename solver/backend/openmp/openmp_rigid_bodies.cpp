@@ -16,6 +16,7 @@ void OpenmpRigidBodies::load(const bodies::BodySystem& system, const SolverSetti
   fluid_force.assign(members, Vector3f{0.0f, 0.0f, 0.0f});
   contact_force.assign(members, Vector3f{0.0f, 0.0f, 0.0f});
   contact_weight.assign(members, 0.0f);
+  near_weight.assign(members, 0.0f);
   next_contacts_ = system_.contacts;
   member_slot_.assign(members, 0);
 }
@@ -29,6 +30,23 @@ void OpenmpRigidBodies::index_members(const ParticleState& state) {
     if (particle_type(state.kind[i]) != ParticleType::body) continue;
     const std::uint32_t member = state.id[i] - first;
     if (member < members) member_slot_[member] = static_cast<std::uint32_t>(i);
+  }
+}
+
+void OpenmpRigidBodies::update_masses_per_contact() {
+  const std::int64_t bodies = static_cast<std::int64_t>(system_.body_count());
+#pragma omp parallel for schedule(dynamic, 16)
+  for (std::int64_t b = 0; b < bodies; ++b) {
+    double weight = 0.0, near = 0.0;
+    for (std::uint32_t m = system_.member_begin[b]; m < system_.member_begin[b + 1]; ++m) {
+      weight += contact_weight[m];
+      near += near_weight[m];
+    }
+    system_.contact_weight[b] = static_cast<float>(weight);
+    system_.near_weight[b] = static_cast<float>(near);
+    system_.mass_per_contact[b] =
+        static_cast<float>(system_.inertia[b].mass / std::max(1.0, weight));
+    system_.time_step_mass[b] = static_cast<float>(system_.inertia[b].mass / std::max(1.0, near));
   }
 }
 

@@ -37,6 +37,7 @@ class OpenmpRigidBodies {
   std::vector<Vector3f> fluid_force;    // m_a times the fluid's acceleration of the particle
   std::vector<Vector3f> contact_force;  // DEM
   std::vector<float> contact_weight;
+  std::vector<float> near_weight;
 
   const ContactRecord* history_in(std::uint32_t member) const {
     return system_.contacts.data() + static_cast<std::size_t>(member) * kContactCapacity;
@@ -61,10 +62,27 @@ class OpenmpRigidBodies {
   // rigid velocities; wraps periodic axes.
   void place_particles(const std::vector<RigidBodyState>& states, ParticleState& state) const;
 
+  // The contact weights of every body particle, then per body, and the masses per contact from
+  // them: the first half of each contact evaluation (count_dem_contacts).
+  template <class View, class Walker>
+  void count_pass(const View& view, const Walker& walker) {
+    const DemModel model = system_.dem_model();
+    const std::int64_t members = static_cast<std::int64_t>(member_slot_.size());
+#pragma omp parallel for schedule(dynamic, 64)
+    for (std::int64_t m = 0; m < members; ++m) {
+      const DemContactCount count = count_dem_contacts(member_slot_[m], view, walker, model);
+      contact_weight[m] = count.touching;
+      near_weight[m] = count.near;
+    }
+    update_masses_per_contact();
+  }
+  void update_masses_per_contact();
+
   // The DEM alone over the body particles (the sub-step pass): contact forces and weights.
   template <class View, class Walker>
   void contact_pass(const View& view, const Walker& walker, float spring_dt, float commit_dt,
                     std::uint64_t& overflow) {
+    count_pass(view, walker);
     const DemModel model = system_.dem_model();
     const std::int64_t members = static_cast<std::int64_t>(member_slot_.size());
     std::uint64_t dropped = 0;

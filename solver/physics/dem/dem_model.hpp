@@ -30,6 +30,7 @@ struct DemModel {
   const ContactPairParameters* pairs = nullptr;  // [material_count * material_count]
   const std::uint32_t* body_material = nullptr;  // per body
   const float* body_mass_per_contact = nullptr;  // per body, kg
+  const float* body_time_step_mass = nullptr;    // per body: mass / max(1, pairs within 2 dp)
   const Vector3f* wall_normals = nullptr;        // per wall id; zero inside the wall
   std::uint32_t wall_count = 0;
   std::uint32_t first_member_id = 0;
