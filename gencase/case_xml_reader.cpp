@@ -406,10 +406,10 @@ void read_geometry(const XMLElement& element, const ReadOptions& options,
       const DebrisDescription& debris = description.debris.back();
       for (std::size_t i = 0; i + 1 < description.debris.size(); ++i) {
         if (description.debris[i].name != debris.name) continue;
-        throw GencaseError(debris.location, "debris name \"" + debris.name +
-                                                "\" is already used at line " +
-                                                std::to_string(description.debris[i].location.line) +
-                                                "; give each <debris> a unique name=\"...\"");
+        throw GencaseError(debris.location,
+                           "debris name \"" + debris.name + "\" is already used at line " +
+                               std::to_string(description.debris[i].location.line) +
+                               "; give each <debris> a unique name=\"...\"");
       }
     } else {
       throw GencaseError(location_of(*child, description.source_file),

@@ -19,6 +19,7 @@
 
 #include "gencase/case_builder.hpp"
 #include "gencase/case_xml_reader.hpp"
+#include "solver/io/case_directory.hpp"
 #include "solver/physics/particle_kind.hpp"
 
 using namespace scree::gencase;
@@ -164,6 +165,12 @@ TEST_CASE("the same seed gives the same bytes, another seed other bytes", "[debr
     return folder / name;
   };
   const fs::path a = run("11", "a"), b = run("11", "b"), c = run("12", "c");
+  // The case directory reads back (bodies.txt against particles.bin, materials.txt).
+  const scree::io::CaseData data = scree::io::read_case_directory(a.string());
+  REQUIRE(data.bodies);
+  REQUIRE(data.materials);
+  CHECK(data.bodies->bodies.size() >= 200);
+  CHECK(data.materials->find(data.bodies->bodies[0].material) != nullptr);
   for (const char* file :
        {"particles.bin", "bodies.txt", "materials.txt", "debris_debris_rocks.csv",
         "debris_debris_curve.csv", "debris_shapes/debris_shape_00.stl", "body_surfaces.vtp"}) {
