@@ -191,9 +191,9 @@ DebrisDescription read_debris(const tinyxml2::XMLElement& element,
       }
     }
     require(!debris.shape_files.empty(), "shapes=\"\" names no file; give scans or \"procedural\"");
-    if (!a.has("shape_units"))
-      a.fail("required attribute 'shape_units' is missing for scanned shapes: m, cm or mm");
-    debris.shape_units = *a.choice("shape_units", {"m", "cm", "mm"});
+    // Optional: every shape is rescaled to the sizes of the curve, so the unit only sets the
+    // scale at which the scan is checked and repaired.
+    debris.shape_units = a.choice("shape_units", {"m", "cm", "mm"}).value_or("m");
   }
 
   debris.material = a.required_text("material");

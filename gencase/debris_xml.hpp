@@ -14,8 +14,8 @@
 //   region + region_units      a closed mesh to fill (units m | cm | mm)
 //   shapes       "procedural" (default) or a space-separated list of scan files and folders
 //                (a folder gives its .stl/.obj/.ply files in name order)
-//   shape_units  m | cm | mm: the scans' units (required with scans; sizes come from the curve
-//                but a scan is checked and repaired in metres)
+//   shape_units  m | cm | mm: the scans' units (m; each scan is rescaled to the sizes of the
+//                curve, so the unit only sets the scale at which it is checked and repaired)
 //   shape_count elongation flatness roughness subdivisions   procedural rocks (8, 0.7, 0.7,
 //                0.15, 3; geometry/procedural_rock.hpp)
 //   material     a name in the materials XML (required); density (kg/m^3; the material's)
