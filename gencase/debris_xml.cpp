@@ -138,6 +138,16 @@ DebrisDescription read_debris(const tinyxml2::XMLElement& element,
                   " (region_min below region_max)");
     }
     require(!a.has("region_units"), "region_units applies to a region mesh only; remove it");
+    const io::CaseParameters& p = description.parameters;
+    for (int axis = 0; axis < 3; ++axis) {
+      require(debris.region_min[axis] >= p.domain_min[axis] &&
+                  debris.region_max[axis] <= p.domain_max[axis],
+              std::string("the region lies outside the domain of <geometry> along ") + "xyz"[axis] +
+                  " ([" + std::to_string(debris.region_min[axis]) + ", " +
+                  std::to_string(debris.region_max[axis]) + "] is not within [" +
+                  std::to_string(p.domain_min[axis]) + ", " + std::to_string(p.domain_max[axis]) +
+                  "]); move the region or enlarge domain_min/domain_max");
+    }
   } else {
     debris.region_file = a.required_text("region");
     debris.resolved_region_file = resolved(debris.region_file, description);
