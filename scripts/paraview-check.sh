@@ -125,8 +125,8 @@ else
   say "pvpython ready with the unpacked python3-paraview ($(elapsed))"
 fi
 
-# 3. The check, with an X server of its own for the screenshot: a plain Xvfb on a free display
-#    (xvfb-run's authorised server refused pvpython's connection in 2 of 6 runs here).
+# 3. The check, with an X server of its own for the screenshot: a plain Xvfb on a free display,
+#    stopped on exit.
 xvfb_pid=""
 stop_xvfb() { [ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2> /dev/null; xvfb_pid=""; }
 trap 'stop_xvfb; ensure_vtk_dev' EXIT
@@ -141,19 +141,29 @@ if [ -z "${DISPLAY:-}" ] && command -v Xvfb > /dev/null; then
   done
   [ -n "${DISPLAY:-}" ] || say "no Xvfb display could be started (see $work/xvfb.log); the screenshot will fail"
 fi
-# pvpython's connection to Xvfb still fails now and then on this machine (about 1 run in 4:
-# "bad X server connection" or a GLX BadMatch, then SIGABRT); the data checks never do. Such
-# a crash is retried, twice at most and said so; any other failure counts at once.
-for attempt in 1 2 3; do
-  SCREE_PARAVIEW_PYTHONPATH="$python_path" "$pvpython" "$root/tests/paraview/paraview_check.py" \
-    "$run" "$work/paraview_check.png" 2>&1 | tee "$work/check.log"
-  status=${PIPESTATUS[0]}
-  if [ "$status" -ge 128 ] && grep -qE "bad X server connection|X_GLXMakeCurrent" "$work/check.log"; then
-    say "pvpython lost its X connection (exit $status, attempt $attempt of 3)"
-    continue
-  fi
-  break
-done
+# The data checks need no display and run once. The screenshot does, and pvpython's X
+# connection fails now and then on this machine (measured: 3 to 5 runs in 10 against one Xvfb,
+# "bad X server connection", then SIGABRT, also with --no-mpi or -ac); only that crash is
+# retried, 8 attempts at most, each said.
+check_script="$root/tests/paraview/paraview_check.py"
+png="$work/paraview_check.png"
+rm -f "$png"
+SCREE_PARAVIEW_PYTHONPATH="$python_path" "$pvpython" "$check_script" "$run" "$png" --data-only
+status=$?
+if [ $status -eq 0 ]; then
+  for attempt in $(seq 8); do
+    SCREE_PARAVIEW_PYTHONPATH="$python_path" "$pvpython" "$check_script" "$run" "$png" \
+      --screenshot-only > "$work/screenshot.log" 2>&1
+    status=$?
+    if [ "$status" -ge 128 ] && grep -q "bad X server connection" "$work/screenshot.log"; then
+      say "screenshot: pvpython lost its X connection (exit $status, attempt $attempt of 8)"
+      continue
+    fi
+    grep -E "^(ok|FAIL|paraview_check)" "$work/screenshot.log"
+    [ $status -eq 0 ] || tail -20 "$work/screenshot.log"
+    break
+  done
+fi
 stop_xvfb
 if [ $status -eq 0 ]; then
   say "passed in $(elapsed) (screenshot $work/paraview_check.png)"

@@ -9,7 +9,8 @@ RUN/expected.json:
 then renders particles and bodies at the last time to a PNG.
 Prints one line per check and exits 1 naming every failed one.
 
-Usage: pvpython paraview_check.py RUN_DIR OUTPUT_PNG
+Usage: pvpython paraview_check.py RUN_DIR OUTPUT_PNG [--data-only | --screenshot-only]
+(the data checks need no display; the screenshot needs an X server)
 """
 import json
 import math
@@ -62,16 +63,34 @@ def rotated_about_y(vector, angle):
 
 
 def main():
-    if len(sys.argv) != 3:
+    modes = {"--data-only", "--screenshot-only"}
+    arguments = [a for a in sys.argv[1:] if a not in modes]
+    if len(arguments) != 2 or len(sys.argv) > 4:
         sys.exit(__doc__)
-    run, png = sys.argv[1], sys.argv[2]
+    run, png = arguments
+    data_checks = "--screenshot-only" not in sys.argv
+    screenshot = "--data-only" not in sys.argv
     with open(os.path.join(run, "expected.json")) as stream:
         expected = json.load(stream)
     frame_times = expected["frame_times"]
 
+    particles = PVDReader(FileName=os.path.join(run, "vtk", "particles.pvd"))
+    bodies = PVDReader(FileName=os.path.join(run, "vtk", "bodies.pvd"))
+    if data_checks:
+        check_data(run, expected, particles, bodies)
+    if screenshot:
+        save_screenshot(png, frame_times, particles, bodies)
+    if failures:
+        print("paraview_check: %d check(s) FAILED:" % len(failures))
+        for failure in failures:
+            print("  " + failure)
+        sys.exit(1)
+    print("paraview_check: all checks passed")
+
+
+def check_data(run, expected, particles, bodies):
+    frame_times = expected["frame_times"]
     # Particles.
-    particles_path = os.path.join(run, "vtk", "particles.pvd")
-    particles = PVDReader(FileName=particles_path)
     found = time_steps(particles)
     check(same_times(found, frame_times),
           "particles.pvd: time steps %s (expected %s)" % (found, frame_times))
@@ -95,7 +114,6 @@ def main():
     initial = servermanager.Fetch(XMLPolyDataReader(FileName=[expected["body_surfaces"]]))
     vertices = [initial.GetPoint(i) for i in range(initial.GetNumberOfPoints())]
     check(len(vertices) > 0, "body_surfaces.vtp: %d vertices" % len(vertices))
-    bodies = PVDReader(FileName=os.path.join(run, "vtk", "bodies.pvd"))
     found = time_steps(bodies)
     check(same_times(found, frame_times),
           "bodies.pvd: time steps %s (expected %s)" % (found, frame_times))
@@ -138,7 +156,10 @@ def main():
     check_arrays("piv.pvd", piv.PointData, {"velocity": 3, "u": 1, "v": 1, "vorticity": 1,
                                              "fluid_fraction": 1, "valid": 1})
 
-    # A picture: particles coloured by type and the bodies' surfaces at the last time.
+
+
+def save_screenshot(png, frame_times, particles, bodies):
+    """Particles coloured by type and the bodies' surfaces at the last time."""
     view = GetActiveViewOrCreate("RenderView")
     view.ViewSize = [900, 600]
     view.ViewTime = frame_times[-1]
@@ -150,13 +171,6 @@ def main():
     SaveScreenshot(png, view, ImageResolution=[900, 600])
     size = os.path.getsize(png) if os.path.exists(png) else 0
     check(size > 5000, "screenshot %s: %d bytes" % (png, size))
-
-    if failures:
-        print("paraview_check: %d check(s) FAILED:" % len(failures))
-        for failure in failures:
-            print("  " + failure)
-        sys.exit(1)
-    print("paraview_check: all checks passed")
 
 
 if __name__ == "__main__":
