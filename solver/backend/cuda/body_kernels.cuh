@@ -1,6 +1,6 @@
 // The kernels of moving rigid bodies and DCDEM contacts (CPU: openmp_rigid_bodies.{hpp,cpp} and
 // OpenmpBackend::step_symplectic). Thin loop bodies around the shared HOSTDEVICE physics:
-// compute_dem_contacts (one thread per body particle), member_arm / rigid_member_pose /
+// count_dem_contacts and compute_dem_contacts (one thread per body particle), member_arm / rigid_member_pose /
 // total_body_load / body_mass_per_contact (physics/bodies/body_loads.hpp), rigid_body_half_state
 // and rigid_body_full_step (one thread per body), wrap_or_check_axis and check_particle.
 // The per-body force and torque sums are a segmented reduction: one warp per body over its
@@ -26,6 +26,7 @@ struct MemberArrays {
   Vector3f* __restrict__ fluid_force = nullptr;
   Vector3f* __restrict__ contact_force = nullptr;
   float* __restrict__ contact_weight = nullptr;
+  float* __restrict__ near_weight = nullptr;  // pairs within 2 dp (count_dem_contacts)
   std::uint32_t count = 0;
 };
 
@@ -37,6 +38,8 @@ struct BodyArrays {
   BodyLoad* __restrict__ contact_load = nullptr;  // also the DEM load kept for the next step
   float* __restrict__ contact_weight = nullptr;
   float* __restrict__ mass_per_contact = nullptr;
+  float* __restrict__ near_weight = nullptr;
+  float* __restrict__ time_step_mass = nullptr;  // mass / max(1, near weight): the step bound
   std::uint32_t count = 0;
 };
 
@@ -49,6 +52,21 @@ __global__ void member_slots_kernel(const std::uint32_t* __restrict__ kinds,
   if (i >= count || particle_type(kinds[i]) != ParticleType::body) return;
   const std::uint32_t member = ids[i] - first_member_id;
   if (member < member_count) slots[member] = i;
+}
+
+// The first half of every contact evaluation, one thread per member: its contact weights alone
+// (count_dem_contacts), so that each body's mass per contact is known before any force
+// (OpenmpRigidBodies::count_pass).
+__global__ void __launch_bounds__(kBlockSize)
+    contact_count_kernel(DeviceParticleView particles, CellNeighbourWalker walker, DemModel model,
+                         MemberArrays members) {
+  const std::uint32_t m = blockIdx.x * blockDim.x + threadIdx.x;
+  if (m >= members.count) return;
+  const std::uint32_t slot = members.slot[m];
+  DemContactCount count;
+  if (slot != kNoSlot) count = count_dem_contacts(slot, particles, walker, model);
+  members.contact_weight[m] = count.touching;
+  members.near_weight[m] = count.near;
 }
 
 __device__ __forceinline__ void atomic_min_positive(float* address, float value) {
@@ -164,6 +182,30 @@ __global__ void __launch_bounds__(kBlockSize)
       bodies.contact_weight[b] = static_cast<float>(weight);
       bodies.mass_per_contact[b] = body_mass_per_contact(bodies.inertia[b].mass, weight);
     }
+  }
+}
+
+// One warp per body: the contact and near weights of its members summed, and the masses per
+// contact from them (OpenmpRigidBodies::update_masses_per_contact).
+__global__ void __launch_bounds__(kBlockSize)
+    body_masses_kernel(MemberArrays members, BodyArrays bodies) {
+  const std::uint32_t b = blockIdx.x * kBodiesPerBlock + threadIdx.x / 32;
+  const int lane = threadIdx.x % 32;
+  if (b >= bodies.count) return;  // whole warps leave together
+  double weight = 0.0, near = 0.0;
+  const std::uint32_t end = bodies.member_begin[b + 1];
+  for (std::uint32_t m = bodies.member_begin[b] + lane; m < end; m += 32) {
+    weight += members.contact_weight[m];
+    near += members.near_weight[m];
+  }
+  weight = warp_sum(weight);
+  near = warp_sum(near);
+  if (lane == 0) {
+    const double mass = bodies.inertia[b].mass;
+    bodies.contact_weight[b] = static_cast<float>(weight);
+    bodies.near_weight[b] = static_cast<float>(near);
+    bodies.mass_per_contact[b] = body_mass_per_contact(mass, weight);
+    bodies.time_step_mass[b] = body_mass_per_contact(mass, near);
   }
 }
 

@@ -11,8 +11,8 @@
 // kind and id (8 B), four 32-bit sort arrays (16 B; two of them are the kind/id sort targets),
 // one status byte: 105 B, plus 16 B for Verlet's previous velocity/density.
 // Moving rigid bodies (cuda_rigid_bodies.cuh) add their own arrays, allocated by load_bodies:
-// 300 B per body particle (offset, slot, fluid and contact force, contact weight, two sets of 8
-// contact springs) and 684 B per body; their step follows OpenmpBackend::step_symplectic
+// 304 B per body particle (offset, slot, fluid and contact force, contact and near weights, two
+// sets of 8 contact springs) and 692 B per body; their step follows OpenmpBackend::step_symplectic
 // (advance_with_bodies below).
 #include <cuda_runtime.h>
 
@@ -422,11 +422,14 @@ class CudaBackend final : public Backend {
         limits_, position_.data(), velocity_density_.data(), flags_.data(), counters_.data(),
         bodies_.coupling(body_particle_mass));
     SCREE_CUDA_CHECK_LAUNCH("corrector_kernel");
-    // With one sub-step the half state's contacts are the step's (the DEM reads the half state,
-    // which the corrector left untouched).
+    // The half state's count pass (as the CPU's compute_rates opens with it); with one sub-step
+    // its contacts are the step's (the DEM reads the half state, which the corrector left
+    // untouched).
     if (contacts && substeps == 1) {
       bodies_.contact_pass(view(other_position_, other_velocity_density_), walker,
                            static_cast<float>(0.5 * dt), static_cast<float>(dt), counters_.data());
+    } else if (contacts) {
+      bodies_.count_pass(view(other_position_, other_velocity_density_), walker);
     }
     bodies_.sum_loads(Pose::half, true, contacts && substeps == 1);
     timer_.mark("rates+corrector");

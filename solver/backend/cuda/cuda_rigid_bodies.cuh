@@ -22,11 +22,11 @@ namespace scree::cuda {
 // Device bytes per body particle and per body (what CudaRigidBodies allocates).
 inline constexpr std::size_t kBytesPerMember =
     sizeof(Vector3f) /* offset */ + sizeof(std::uint32_t) /* slot */ +
-    2 * sizeof(Vector3f) /* fluid, contact force */ + sizeof(float) /* weight */ +
+    2 * sizeof(Vector3f) /* fluid, contact force */ + 2 * sizeof(float) /* weights */ +
     2 * kContactCapacity * sizeof(ContactRecord) /* springs in, out */;
 inline constexpr std::size_t kBytesPerBody =
     4 * sizeof(RigidBodyState) /* start, half, end, sub-step */ + sizeof(RigidBodyInertia) +
-    2 * sizeof(BodyLoad) + 3 * sizeof(float) + 2 * sizeof(std::uint32_t);
+    2 * sizeof(BodyLoad) + 5 * sizeof(float) + 2 * sizeof(std::uint32_t);
 
 class CudaRigidBodies {
  public:
@@ -45,6 +45,7 @@ class CudaRigidBodies {
       fluid_force_.allocate(members, &bytes_);
       contact_force_.allocate(members, &bytes_);
       member_weight_.allocate(members, &bytes_);
+      member_near_.allocate(members, &bytes_);
       history_in_.allocate(members * kContactCapacity, &bytes_);
       history_out_.allocate(members * kContactCapacity, &bytes_);
       for (auto* states : {&start_, &half_, &end_, &substep_}) states->allocate(body_count, &bytes_);
@@ -53,6 +54,8 @@ class CudaRigidBodies {
       contact_load_.allocate(body_count, &bytes_);
       body_weight_.allocate(body_count, &bytes_);
       mass_per_contact_.allocate(body_count, &bytes_);
+      body_near_.allocate(body_count, &bytes_);
+      time_step_mass_.allocate(body_count, &bytes_);
       material_.allocate(body_count, &bytes_);
       member_begin_.allocate(body_count + 1, &bytes_);
       pairs_.allocate(system_.pairs.size(), &bytes_);
@@ -70,6 +73,8 @@ class CudaRigidBodies {
     upload(inertia_, system_.inertia);
     upload(body_weight_, system_.contact_weight);
     upload(mass_per_contact_, system_.mass_per_contact);
+    upload(body_near_, system_.near_weight);
+    upload(time_step_mass_, system_.time_step_mass);
     upload(material_, system_.material);
     upload(member_begin_, system_.member_begin);
     upload(pairs_, system_.pairs);
@@ -84,6 +89,7 @@ class CudaRigidBodies {
     SCREE_CUDA_CHECK(cudaMemset(fluid_force_.data(), 0, fluid_force_.bytes()));
     SCREE_CUDA_CHECK(cudaMemset(contact_force_.data(), 0, contact_force_.bytes()));
     SCREE_CUDA_CHECK(cudaMemset(member_weight_.data(), 0, member_weight_.bytes()));
+    SCREE_CUDA_CHECK(cudaMemset(member_near_.data(), 0, member_near_.bytes()));
     SCREE_CUDA_CHECK(cudaMemset(slots_.data(), 0xff, slots_.bytes()));
   }
 
@@ -102,6 +108,8 @@ class CudaRigidBodies {
       }
       download(system.contact_weight, body_weight_);
       download(system.mass_per_contact, mass_per_contact_);
+      download(system.near_weight, body_near_);
+      download(system.time_step_mass, time_step_mass_);
       download(system.contacts, history_in_);
     }
   }
@@ -126,17 +134,32 @@ class CudaRigidBodies {
     return {fluid_force_.data(), system_.first_member_id, member_count(), body_particle_mass};
   }
 
-  // The start pass's member half: fluid forces from the rates, and (with contacts) the DEM at
-  // the start state, springs not advanced, nothing committed.
+  // The first half of every contact evaluation (OpenmpRigidBodies::count_pass): the contact
+  // weights of every member at `view`, then per body, and the masses per contact from them.
+  void count_pass(const DeviceParticleView& view, const CellNeighbourWalker& walker) {
+    if (member_count() == 0) return;
+    contact_count_kernel<<<block_count(member_count()), kBlockSize>>>(view, walker, dem_model(),
+                                                                      member_arrays());
+    SCREE_CUDA_CHECK_LAUNCH("contact_count_kernel");
+    const unsigned int blocks = (body_count() + kBodiesPerBlock - 1) / kBodiesPerBlock;
+    body_masses_kernel<<<blocks, kBlockSize>>>(member_arrays(), body_arrays());
+    SCREE_CUDA_CHECK_LAUNCH("body_masses_kernel");
+  }
+
+  // The start pass's member half: fluid forces from the rates, and (with contacts) the count
+  // pass and the DEM at the start state, springs not advanced, nothing committed.
   void start_pass(const DeviceParticleView& view, const CellNeighbourWalker& walker,
                   const float4* rates, float body_particle_mass, StepCounters* counters) {
+    if (contacts()) count_pass(view, walker);
     launch_member_pass(view, walker, rates, body_particle_mass, contacts(), 0.0f, -1.0f,
                        counters);
   }
 
-  // The DEM alone (the half-step pass with one sub-step, and every sub-step).
+  // The DEM alone (the half-step pass with one sub-step, and every sub-step), after its count
+  // pass.
   void contact_pass(const DeviceParticleView& view, const CellNeighbourWalker& walker,
                     float spring_dt, float commit_dt, StepCounters* counters) {
+    count_pass(view, walker);
     launch_member_pass(view, walker, nullptr, 0.0f, true, spring_dt, commit_dt, counters);
   }
 
@@ -231,19 +254,21 @@ class CudaRigidBodies {
     model.pairs = pairs_.data();
     model.body_material = material_.data();
     model.body_mass_per_contact = mass_per_contact_.data();
+    model.body_time_step_mass = time_step_mass_.data();
     model.wall_normals = wall_normals_.data();
     return model;
   }
 
   MemberArrays member_arrays() const {
     return {slots_.data(),         offsets_.data(),       fluid_force_.data(),
-            contact_force_.data(), member_weight_.data(), member_count()};
+            contact_force_.data(), member_weight_.data(), member_near_.data(),
+            member_count()};
   }
 
   BodyArrays body_arrays() const {
-    return {member_begin_.data(),  inertia_.data(),          fluid_load_.data(),
-            contact_load_.data(),  body_weight_.data(),      mass_per_contact_.data(),
-            body_count()};
+    return {member_begin_.data(), inertia_.data(),           fluid_load_.data(),
+            contact_load_.data(), body_weight_.data(),       mass_per_contact_.data(),
+            body_near_.data(),    time_step_mass_.data(),    body_count()};
   }
 
   RigidBodyState* states(Pose pose) const {
@@ -258,9 +283,10 @@ class CudaRigidBodies {
   void release() {
     for (auto* buffer : {&offsets_, &fluid_force_, &contact_force_}) buffer->release();
     for (auto* buffer : {&slots_, &material_, &member_begin_}) buffer->release();
-    member_weight_.release();
-    body_weight_.release();
-    mass_per_contact_.release();
+    for (auto* buffer : {&member_weight_, &member_near_, &body_weight_, &mass_per_contact_})
+      buffer->release();
+    body_near_.release();
+    time_step_mass_.release();
     history_in_.release();
     history_out_.release();
     for (auto* states : {&start_, &half_, &end_, &substep_}) states->release();
@@ -277,7 +303,8 @@ class CudaRigidBodies {
   std::size_t bytes_ = 0;
   DeviceBuffer<Vector3f> offsets_, fluid_force_, contact_force_;
   DeviceBuffer<std::uint32_t> slots_, material_, member_begin_;
-  DeviceBuffer<float> member_weight_, body_weight_, mass_per_contact_;
+  DeviceBuffer<float> member_weight_, member_near_, body_weight_, mass_per_contact_;
+  DeviceBuffer<float> body_near_, time_step_mass_;
   DeviceBuffer<ContactRecord> history_in_, history_out_;
   DeviceBuffer<RigidBodyState> start_, half_, end_, substep_;
   DeviceBuffer<RigidBodyInertia> inertia_;
