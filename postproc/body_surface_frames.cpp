@@ -13,6 +13,7 @@
 #include <vtkXMLPolyDataReader.h>
 
 #include <filesystem>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
@@ -144,16 +145,47 @@ vtkSmartPointer<vtkPolyData> move_body_surfaces(const BodySurfaces& surfaces,
   return moved;
 }
 
+namespace {
+
+// True when `path` exists, is newer than (or as new as) every input, and `listed_time` says the
+// old collection had it at `time`.
+bool is_up_to_date(const std::filesystem::path& path, const std::vector<std::string>& inputs,
+                   const std::map<std::string, double>& listed_times, const std::string& name,
+                   double time) {
+  const auto listed = listed_times.find(name);
+  if (listed == listed_times.end() || listed->second != time) return false;
+  std::error_code error;
+  const auto written = std::filesystem::last_write_time(path, error);
+  if (error) return false;
+  for (const std::string& input : inputs) {
+    const auto input_time = std::filesystem::last_write_time(input, error);
+    if (error || input_time > written) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 BodySurfaceSeriesReport write_body_surface_series(const BodySurfaces& surfaces,
                                                   const BodyPoseTable& poses,
                                                   const std::vector<BodyFrameTime>& frames,
-                                                  const std::string& destination,
-                                                  VtkCompression compression,
-                                                  const std::string& base_name) {
+                                                  const BodySurfaceSeriesOptions& options) {
   BodySurfaceSeriesReport report;
-  report.pvd_path = (std::filesystem::path(destination) / (base_name + ".pvd")).string();
+  const std::filesystem::path destination(options.destination);
+  report.pvd_path = (destination / (options.base_name + ".pvd")).string();
+  std::map<std::string, double> listed_times;
+  if (!options.force) {
+    for (const PvdEntry& entry : read_pvd(report.pvd_path)) listed_times[entry.file] = entry.time;
+  }
   std::vector<PvdEntry> collection;
   for (const BodyFrameTime& frame : frames) {
+    const std::string name = vtp_file_name(options.base_name, frame.frame_index);
+    if (!options.force &&
+        is_up_to_date(destination / name, options.input_paths, listed_times, name, frame.time)) {
+      collection.push_back({frame.time, name});
+      ++report.up_to_date;
+      continue;
+    }
     vtkSmartPointer<vtkPolyData> moved;
     try {
       moved = move_body_surfaces(surfaces, poses, frame.time);
@@ -163,9 +195,7 @@ BodySurfaceSeriesReport write_body_surface_series(const BodySurfaces& surfaces,
       report.skipped.push_back(message.str());
       continue;
     }
-    const std::string name = vtp_file_name(base_name, frame.frame_index);
-    write_poly_data_atomically((std::filesystem::path(destination) / name).string(), moved,
-                               compression);
+    write_poly_data_atomically((destination / name).string(), moved, options.compression);
     collection.push_back({frame.time, name});
     ++report.written;
   }

@@ -46,18 +46,27 @@ struct BodyFrameTime {
   double time = 0.0;
 };
 
+struct BodySurfaceSeriesOptions {
+  std::string destination;  // folder of the .vtp files and the .pvd
+  VtkCompression compression = VtkCompression::none;
+  std::string base_name = "bodies";  // bodies_NNNNNN.vtp, bodies.pvd
+  // A file is kept (not written again) when it is listed with the same time in the existing
+  // .pvd and is newer than every input (body_poses.csv, body_surfaces.vtp), unless `force`.
+  bool force = false;
+  std::vector<std::string> input_paths;
+};
+
 struct BodySurfaceSeriesReport {
   std::uint64_t written = 0;
+  std::uint64_t up_to_date = 0;      // kept as they were
   std::vector<std::string> skipped;  // "frame 12 (t = 0.12 s): <why>"
   std::string pvd_path;
 };
 
-// Writes `base_name`_NNNNNN.vtp for every frame and `base_name`.pvd in `destination`.
+// Writes base_name_NNNNNN.vtp for every frame (those up to date are kept) and base_name.pvd.
 BodySurfaceSeriesReport write_body_surface_series(const BodySurfaces& surfaces,
                                                   const BodyPoseTable& poses,
                                                   const std::vector<BodyFrameTime>& frames,
-                                                  const std::string& destination,
-                                                  VtkCompression compression,
-                                                  const std::string& base_name = "bodies");
+                                                  const BodySurfaceSeriesOptions& options);
 
 }  // namespace scree::postproc

@@ -73,8 +73,8 @@ int run_vtk_command(const std::vector<std::string>& arguments) {
   for (const std::string& problem : report.body_skipped)
     std::cerr << "scree-postproc vtk: no body surfaces for " << problem << "\n";
   if (!report.body_pvd_path.empty()) {
-    std::cout << "vtk: body surfaces for " << report.body_frames << " frames; "
-              << report.body_pvd_path << "\n";
+    std::cout << "vtk: body surfaces for " << report.body_frames << " frames ("
+              << report.body_up_to_date << " up to date); " << report.body_pvd_path << "\n";
   } else if (options.body_surfaces && report.body_note.find("no body_poses.csv") != 0) {
     std::cout << "vtk: " << report.body_note << "\n";
   }

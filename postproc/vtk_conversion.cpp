@@ -51,7 +51,7 @@ bool is_newer_or_same(const filesystem::path& output, const filesystem::path& in
 // they need; otherwise a note says why not.
 void write_body_surfaces_for_frames(const VtkConversionOptions& options,
                                     const filesystem::path& destination,
-                                    const std::vector<BodyFrameTime>& frames,
+                                    const std::vector<BodyFrameTime>& frames, bool force,
                                     VtkConversionReport& report) {
   const std::string poses_path = body_poses_path(options.output_directory);
   if (!filesystem::exists(poses_path)) {
@@ -74,9 +74,15 @@ void write_body_surfaces_for_frames(const VtkConversionOptions& options,
   }
   const BodySurfaces surfaces = read_body_surfaces(surfaces_path);
   const BodyPoseTable poses = read_body_poses(poses_path);
+  BodySurfaceSeriesOptions series_options;
+  series_options.destination = destination.string();
+  series_options.compression = options.compression;
+  series_options.force = force;
+  series_options.input_paths = {poses_path, surfaces_path};
   const BodySurfaceSeriesReport series =
-      write_body_surface_series(surfaces, poses, frames, destination.string(), options.compression);
+      write_body_surface_series(surfaces, poses, frames, series_options);
   report.body_frames = series.written;
+  report.body_up_to_date = series.up_to_date;
   report.body_skipped = series.skipped;
   report.body_pvd_path = series.pvd_path;
 }
@@ -171,7 +177,7 @@ VtkConversionReport convert_frames_to_vtk(const VtkConversionOptions& options, s
   io::write_file_atomically(settings_path.string(), settings);
   report.collection_size = collection.size();
   if (options.body_surfaces)
-    write_body_surfaces_for_frames(options, destination, collected_frames, report);
+    write_body_surfaces_for_frames(options, destination, collected_frames, force, report);
   return report;
 }
 

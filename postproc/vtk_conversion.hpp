@@ -38,7 +38,8 @@ struct VtkConversionReport {
   std::uint64_t collection_size = 0;  // DataSet entries in the .pvd
   // Body surfaces: bodies_NNNNNN.vtp written, frames skipped (no pose at their time) and why
   // there are none when there are none.
-  std::uint64_t body_frames = 0;
+  std::uint64_t body_frames = 0;      // bodies_NNNNNN.vtp written
+  std::uint64_t body_up_to_date = 0;  // kept (newer than body_poses.csv and the surfaces)
   std::vector<std::string> body_skipped;
   std::string body_pvd_path;  // empty when none was written
   std::string body_note;

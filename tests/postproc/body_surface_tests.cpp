@@ -9,6 +9,7 @@
 #include <vtkXMLPolyDataReader.h>
 
 #include <catch2/catch.hpp>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
@@ -145,6 +146,18 @@ TEST_CASE("body surfaces: vtk writes bodies_NNNNNN.vtp moved by each frame's pos
       }
     }
   }
+  // Again: every bodies file is newer than its inputs and kept.
+  const VtkConversionReport again = convert_frames_to_vtk(options, nullptr);
+  CHECK(again.body_frames == 0);
+  CHECK(again.body_up_to_date == 3);
+  CHECK(read_pvd(root + "/vtk/bodies.pvd").size() == 3);
+  // New poses (a later solver run): all written again.
+  std::filesystem::last_write_time(
+      root + "/body_poses.csv",
+      std::filesystem::last_write_time(root + "/vtk/bodies_000000.vtp") + std::chrono::seconds(2));
+  const VtkConversionReport renewed = convert_frames_to_vtk(options, nullptr);
+  CHECK(renewed.body_frames == 3);
+  CHECK(renewed.body_up_to_date == 0);
   std::filesystem::remove_all(root);
 }
 
