@@ -302,7 +302,7 @@ TEST_CASE("GPU body parity: two spheres colliding off-centre", "[gpu][parity][bo
   if (skip_without_gpu("GPU body parity: two spheres")) return;
   const std::vector<InitialMotion> motion{{0, {1.0, 0.0, 0.0}, {0.0, 0.0, 10.0}},
                                           {1, {-1.0, 0.0, 0.0}, {5.0, 0.0, 0.0}}};
-  check_body_parity("two spheres", two_spheres(), motion, 60);
+  check_body_parity("two spheres", two_spheres(), motion, 160);
 }
 
 TEST_CASE("GPU body parity: a cube settling in a water tank", "[gpu][parity][bodies]") {
