@@ -4,19 +4,98 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <algorithm>
 #include <array>
 #include <assimp/Importer.hpp>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
 #include <map>
+#include <set>
+#include <sstream>
 #include <stdexcept>
+#include <vector>
 
 namespace scree::geometry {
 namespace {
 
 std::runtime_error import_error(const std::string& path, const std::string& message) {
   return std::runtime_error("mesh file '" + path + "': " + message);
+}
+
+// A PLY header is checked before assimp sees it: assimp 5.2 crashes (SIGSEGV) or loops for
+// minutes on some malformed PLY headers (found by tests/fuzz, fuzz_mesh and fuzz_mesh_import).
+// Each header line must be one the PLY format defines (Turk 1994; paulbourke.net/dataformats/ply),
+// the header must end with end_header, and no element may count more items than the file has
+// bytes (a short file cannot ask for a huge allocation).
+void check_ply_header(const std::string& path, std::ifstream& file, std::streamoff file_bytes) {
+  constexpr std::streamoff kMaximumHeaderBytes = 64 * 1024;
+  std::string header(static_cast<std::size_t>(std::min(file_bytes, kMaximumHeaderBytes)), '\0');
+  file.seekg(0);
+  file.read(header.data(), static_cast<std::streamsize>(header.size()));
+  if (header.rfind("ply", 0) != 0 || header.size() < 4 || (header[3] != '\n' && header[3] != '\r'))
+    return;  // not a PLY file: assimp decides what it is
+  static const std::set<std::string> types = {
+      "char", "uchar", "short", "ushort", "int",   "uint",   "float",   "double",
+      "int8", "uint8", "int16", "uint16", "int32", "uint32", "float32", "float64"};
+  auto fail = [&](std::size_t line, const std::string& message) {
+    throw import_error(path, "PLY header line " + std::to_string(line) + ": " + message +
+                                 "; export the mesh again (the file is damaged)");
+  };
+  std::size_t line_number = 0;
+  bool have_element = false;
+  std::size_t begin = 0;
+  while (true) {
+    const std::size_t end = header.find_first_of("\r\n", begin);
+    if (end == std::string::npos) fail(line_number + 1, "no end_header within the first 64 KiB");
+    const std::string line = header.substr(begin, end - begin);
+    begin = end + 1;
+    if (header[end] == '\r' && begin < header.size() && header[begin] == '\n') ++begin;
+    ++line_number;
+    std::istringstream words(line);
+    std::string keyword;
+    words >> keyword;
+    std::vector<std::string> rest;
+    for (std::string word; words >> word;) rest.push_back(word);
+    if (line_number == 1) continue;  // "ply"
+    if (keyword == "end_header" && rest.empty()) return;
+    if (keyword == "comment" || keyword == "obj_info") continue;
+    if (keyword == "format") {
+      if (rest.size() != 2 || (rest[0] != "ascii" && rest[0] != "binary_little_endian" &&
+                               rest[0] != "binary_big_endian"))
+        fail(line_number, "'" + line +
+                              "' is not 'format ascii|binary_little_endian|"
+                              "binary_big_endian 1.0'");
+      continue;
+    }
+    if (keyword == "element") {
+      std::size_t used = 0;
+      unsigned long long count = 0;
+      try {
+        if (rest.size() == 2) count = std::stoull(rest[1], &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (rest.size() != 2 || used != rest[1].size() || rest[1][0] == '-')
+        fail(line_number, "'" + line + "' is not 'element NAME COUNT'");
+      if (count > static_cast<unsigned long long>(file_bytes))
+        fail(line_number, "element " + rest[0] + " counts " + rest[1] +
+                              " items but the file has only " + std::to_string(file_bytes) +
+                              " bytes");
+      have_element = true;
+      continue;
+    }
+    if (keyword == "property" && have_element) {
+      const bool list = !rest.empty() && rest[0] == "list";
+      if ((list && rest.size() == 4 && types.count(rest[1]) && types.count(rest[2])) ||
+          (!list && rest.size() == 2 && types.count(rest[0])))
+        continue;
+    }
+    std::string shown = line.substr(0, 60);
+    for (char& c : shown)
+      if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+    fail(line_number, "'" + shown + "' is not a PLY header line");
+  }
 }
 
 }  // namespace
@@ -34,9 +113,11 @@ ImportedMesh import_mesh(const std::string& path, const ImportOptions& options) 
   std::ifstream file(path, std::ios::binary);
   if (!file) throw import_error(path, "cannot be opened (does it exist? check the path)");
   file.seekg(0, std::ios::end);
-  if (file.tellg() <= 0) {
+  const std::streamoff file_bytes = file.tellg();
+  if (file_bytes <= 0) {
     throw import_error(path, "the file is empty (0 bytes); export the mesh again");
   }
+  check_ply_header(path, file, file_bytes);
 
   ImportedMesh result;
 

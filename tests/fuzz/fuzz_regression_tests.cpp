@@ -11,6 +11,10 @@
 
 #include "solver/io/frame.hpp"
 
+#if defined(SCREE_FUZZ_HAVE_MESH)
+#include "geometry/mesh_import.hpp"
+#endif
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -38,3 +42,53 @@ TEST_CASE("A frame field whose byte count wraps the read position is refused as 
   REQUIRE_THROWS_WITH(scree::io::decode_frame(bytes, "wrapped.bin"),
                       Catch::Contains("wrapped.bin") && Catch::Contains("truncated"));
 }
+
+#if defined(SCREE_FUZZ_HAVE_MESH)
+namespace {
+
+// Writes a mesh regression input (its first byte picked the format) as `name` in the temp folder.
+std::string write_mesh_input(const std::string& target, const std::string& input,
+                             const std::string& name) {
+  const std::vector<std::uint8_t> bytes = regression_input(target, input);
+  const fs::path path = fs::temp_directory_path() / name;
+  std::ofstream(path, std::ios::binary)
+      .write(reinterpret_cast<const char*>(bytes.data()),
+             static_cast<std::streamsize>(bytes.size()));
+  return path.string();
+}
+
+}  // namespace
+
+TEST_CASE("A PLY header that crashed assimp is refused before assimp reads it",
+          "[fuzz][regression]") {
+  // assimp 5.2's PLY reader took this 403-byte file (a property line cut by binary bytes) to
+  // SIGSEGV; scree-gencase check died with signal 11.
+  const std::string path =
+      write_mesh_input("mesh", "assimp_ply_header_segfault.bin", "scree_regression_crash.ply");
+  REQUIRE_THROWS_WITH(scree::geometry::import_mesh(path),
+                      Catch::Contains("scree_regression_crash.ply") &&
+                          Catch::Contains("PLY header line 5") &&
+                          Catch::Contains("is not a PLY header line"));
+  fs::remove(path);
+}
+
+TEST_CASE("A PLY header that hung assimp is refused before assimp reads it", "[fuzz][regression]") {
+  // This 147-byte file ("proferty", no end_header line) kept assimp 5.2 busy for minutes.
+  const std::string path =
+      write_mesh_input("mesh_import", "assimp_ply_header_hang.bin", "scree_regression_hang.ply");
+  REQUIRE_THROWS_WITH(
+      scree::geometry::import_mesh(path),
+      Catch::Contains("scree_regression_hang.ply") && Catch::Contains("PLY header line 6"));
+  fs::remove(path);
+}
+
+TEST_CASE("A PLY element counting more items than the file has bytes is refused",
+          "[fuzz][regression]") {
+  const fs::path path = fs::temp_directory_path() / "scree_regression_count.ply";
+  std::ofstream(path) << "ply\nformat ascii 1.0\nelement vertex 4000000000\nproperty float x\n"
+                         "property float y\nproperty float z\nend_header\n0 0 0\n";
+  REQUIRE_THROWS_WITH(scree::geometry::import_mesh(path.string()),
+                      Catch::Contains("element vertex counts 4000000000 items"));
+  fs::remove(path);
+}
+#endif
