@@ -134,7 +134,28 @@ ImportedMesh import_mesh(const std::string& path, const ImportOptions& options) 
                              aiProcess_ValidateDataStructure;
   // assimp 5.2 reads CR-only and CRLF line endings in STL, OBJ and PLY by itself (checked in
   // tests/geometry/test_mesh_import.cpp), so the file is handed over unchanged.
-  const aiScene* scene = importer.ReadFile(path, flags);
+  // Read and validate first, then check the faces, then post-process: assimp 5.2's
+  // triangulation aborts the process (ai_assert) on a face without indices or with an index
+  // past the vertices, which some damaged files yield (found by tests/fuzz, fuzz_mesh_import).
+  const aiScene* scene = importer.ReadFile(path, aiProcess_ValidateDataStructure);
+  if (scene != nullptr) {
+    for (unsigned int m = 0; m < scene->mNumMeshes; ++m) {
+      const aiMesh* mesh = scene->mMeshes[m];
+      for (unsigned int f = 0; f < mesh->mNumFaces; ++f) {
+        const aiFace& face = mesh->mFaces[f];
+        bool valid = face.mNumIndices > 0 && face.mIndices != nullptr;
+        for (unsigned int i = 0; valid && i < face.mNumIndices; ++i)
+          valid = face.mIndices[i] < mesh->mNumVertices;
+        if (!valid) {
+          throw import_error(path, "face " + std::to_string(f + 1) + " of mesh " +
+                                       std::to_string(m + 1) +
+                                       " has no corners or a corner past the vertices; the file "
+                                       "is damaged: export the mesh again");
+        }
+      }
+    }
+    scene = importer.ApplyPostProcessing(flags);
+  }
   const std::string point_cloud_advice =
       "Scree needs a closed triangle surface: reconstruct one (e.g. screened Poisson in MeshLab "
       "or CloudCompare) and export it as STL, PLY or OBJ";

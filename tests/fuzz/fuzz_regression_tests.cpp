@@ -82,6 +82,18 @@ TEST_CASE("A PLY header that hung assimp is refused before assimp reads it", "[f
   fs::remove(path);
 }
 
+TEST_CASE("A face without corners is refused before assimp's triangulation aborts",
+          "[fuzz][regression]") {
+  // A damaged face line in an otherwise good ASCII PLY cube: assimp 5.2's triangulation hit an
+  // ai_assert and aborted the process (SIGABRT).
+  const std::string path =
+      write_mesh_input("mesh_import", "assimp_triangulate_abort.bin", "scree_regression_abort.ply");
+  REQUIRE_THROWS_WITH(scree::geometry::import_mesh(path),
+                      Catch::Contains("scree_regression_abort.ply") &&
+                          Catch::Contains("has no corners or a corner past the vertices"));
+  fs::remove(path);
+}
+
 TEST_CASE("A PLY element counting more items than the file has bytes is refused",
           "[fuzz][regression]") {
   const fs::path path = fs::temp_directory_path() / "scree_regression_count.ply";
