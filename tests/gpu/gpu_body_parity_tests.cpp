@@ -165,6 +165,12 @@ void check_body_parity(const std::string& label, const io::CaseData& data,
     speed = std::max(speed, norm(motion.velocity));
     spin = std::max(spin, norm(motion.angular_velocity));
   }
+  // Rotation is measured by the velocity it gives the body's particles: |Omega| times the
+  // largest offset from the centre.
+  double extent = 0.0;
+  for (const Vector3f& offset : start.member_offsets)
+    extent = std::max(extent, static_cast<double>(norm(offset)));
+  const double velocity_scale = speed + spin * extent;
   int cpu_substeps = 0, gpu_substeps = 0, substep_mismatches = 0;
   for (std::size_t k = 0; k < std::min(cpu_run.substeps.size(), gpu_run.substeps.size()); ++k) {
     cpu_substeps += cpu_run.substeps[k];
@@ -174,12 +180,13 @@ void check_body_parity(const std::string& label, const io::CaseData& data,
   std::printf(
       "%s: %zu particles, %zu bodies, %d steps (%d / %d DEM sub-steps CPU / GPU), travelled "
       "%.3g dp: max |dx_body| = %.3g dp, |dv_body| = %.3g m/s (of %.3g), |dOmega| = %.3g rad/s "
-      "(of %.3g), |dq| = %.3g, |ds| = %.3g dp, partner mismatches %zu; particles: max |dx| = "
+      "(of %.3g; x extent %.3g m/s), |dq| = %.3g, |ds| = %.3g dp, partner mismatches %zu; "
+      "particles: max |dx| = "
       "%.3g dp, |dv| = %.3g m/s, |drho|/rho = %.3g; max relative dt difference %.3g; contact "
       "overflow %llu / %llu (%s, %.1f B/particle)\n",
       label.c_str(), cpu_run.particles.size(), start.body_count(), steps, cpu_substeps,
       gpu_substeps, travelled / dp, body.centre / dp, body.velocity, speed, body.angular_velocity,
-      spin, body.orientation, body.spring / dp, body.partner_mismatches,
+      spin, body.angular_velocity * extent, body.orientation, body.spring / dp, body.partner_mismatches,
       particles.maximum_position / dp, particles.maximum_velocity, particles.maximum_density,
       time_step_difference, static_cast<unsigned long long>(cpu_run.contact_overflow),
       static_cast<unsigned long long>(gpu_run.contact_overflow), gpu->name().c_str(),
@@ -196,11 +203,13 @@ void check_body_parity(const std::string& label, const io::CaseData& data,
   CHECK(gpu_run.contact_overflow == cpu_run.contact_overflow);
   CHECK(particles.missing == 0);
   CHECK(particles.compared == cpu_run.particles.size());
-  // Round-off, not physics: a millionth of the motion (plus a floor of 1e-6 dp) for the bodies,
-  // 1e-4 dp for every particle (issue 3's fluid tolerance is 1e-3 dp).
+  // Round-off, not physics: a millionth of the motion (plus a floor of 1e-6 dp) for the body
+  // centres, 1e-5 of the largest rigid velocity (|V| + |Omega| x extent) for the velocities and
+  // the angular velocity times the extent, 1e-4 dp for every particle (issue 3's fluid tolerance
+  // is 1e-3 dp).
   CHECK(body.centre <= 1e-6 * travelled + 1e-6 * dp);
-  CHECK(body.velocity <= 1e-5 * speed + 1e-9);
-  CHECK(body.angular_velocity <= 1e-5 * spin + 1e-6);
+  CHECK(body.velocity <= 1e-5 * velocity_scale + 1e-9);
+  CHECK(body.angular_velocity * extent <= 1e-5 * velocity_scale + 1e-9);
   CHECK(body.orientation <= 1e-7);
   CHECK(body.spring <= 1e-5 * dp);
   CHECK(body.partner_mismatches == 0);
