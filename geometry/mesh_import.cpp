@@ -7,8 +7,10 @@
 #include <algorithm>
 #include <array>
 #include <assimp/Importer.hpp>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
@@ -33,8 +35,18 @@ void check_ply_header(const std::string& path, std::ifstream& file, std::streamo
   std::string header(static_cast<std::size_t>(std::min(file_bytes, kMaximumHeaderBytes)), '\0');
   file.seekg(0);
   file.read(header.data(), static_cast<std::streamsize>(header.size()));
-  if (header.rfind("ply", 0) != 0 || header.size() < 4 || (header[3] != '\n' && header[3] != '\r'))
-    return;  // not a PLY file: assimp decides what it is
+  // assimp takes a file for PLY by its extension or by a "ply" (or "PLY") start, whatever follows.
+  std::string extension = std::filesystem::path(path).extension().string();
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const bool ply_start = header.rfind("ply", 0) == 0 || header.rfind("PLY", 0) == 0;
+  if (!ply_start && extension != ".ply") return;  // not a PLY file: assimp decides what it is
+  const std::size_t first_end = header.find_first_of("\r\n");
+  if (first_end == std::string::npos ||
+      (header.substr(0, first_end) != "ply" && header.substr(0, first_end) != "PLY")) {
+    throw import_error(path,
+                       "a PLY file must start with a line 'ply'; export the mesh again (the "
+                       "file is damaged or not a PLY file)");
+  }
   static const std::set<std::string> types = {
       "char", "uchar", "short", "ushort", "int",   "uint",   "float",   "double",
       "int8", "uint8", "int16", "uint16", "int32", "uint32", "float32", "float64"};

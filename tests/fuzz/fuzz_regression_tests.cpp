@@ -94,6 +94,16 @@ TEST_CASE("A face without corners is refused before assimp's triangulation abort
   fs::remove(path);
 }
 
+TEST_CASE("A file assimp takes for PLY must start with the line 'ply'", "[fuzz][regression]") {
+  // "ply/" as the first line: assimp 5.2 still read it as PLY and ran past the 10 s limit.
+  const std::string path =
+      write_mesh_input("mesh_import", "assimp_ply_magic_hang.bin", "scree_regression_magic.ply");
+  REQUIRE_THROWS_WITH(scree::geometry::import_mesh(path),
+                      Catch::Contains("scree_regression_magic.ply") &&
+                          Catch::Contains("must start with a line 'ply'"));
+  fs::remove(path);
+}
+
 TEST_CASE("A PLY element counting more items than the file has bytes is refused",
           "[fuzz][regression]") {
   const fs::path path = fs::temp_directory_path() / "scree_regression_count.ply";
