@@ -249,6 +249,12 @@ class CudaRigidBodies {
     SCREE_CUDA_CHECK_LAUNCH("member_pass_kernel");
   }
 
+  // The host model with its arrays replaced by the device copies. A new array in DemModel would
+  // otherwise reach the kernels as a host pointer: the size check makes that a compile error
+  // here (give the new array a device buffer, then update the size).
+  static_assert(sizeof(DemModel) == 4 * sizeof(std::uint32_t) + 5 * sizeof(void*) +
+                                        3 * sizeof(std::uint32_t) + 4,
+                "DemModel changed: mirror its new fields on the device in CudaRigidBodies");
   DemModel dem_model() const {
     DemModel model = system_.dem_model();
     model.pairs = pairs_.data();
