@@ -110,13 +110,14 @@ BodyDifference compare_bodies(const bodies::BodySystem& a, const bodies::BodySys
     const RigidBodyState& t = b.states[k];
     d.centre = std::max(d.centre, norm(s.centre - t.centre));
     d.velocity = std::max(d.velocity, norm(s.velocity - t.velocity));
-    d.angular_velocity = std::max(d.angular_velocity, norm(s.angular_velocity - t.angular_velocity));
-    const double sign =
-        s.orientation.w * t.orientation.w + s.orientation.x * t.orientation.x +
-                    s.orientation.y * t.orientation.y + s.orientation.z * t.orientation.z <
-                0
-            ? -1.0
-            : 1.0;
+    d.angular_velocity =
+        std::max(d.angular_velocity, norm(s.angular_velocity - t.angular_velocity));
+    const double sign = s.orientation.w * t.orientation.w + s.orientation.x * t.orientation.x +
+                                    s.orientation.y * t.orientation.y +
+                                    s.orientation.z * t.orientation.z <
+                                0
+                            ? -1.0
+                            : 1.0;
     const double dq = std::sqrt(std::pow(s.orientation.w - sign * t.orientation.w, 2) +
                                 std::pow(s.orientation.x - sign * t.orientation.x, 2) +
                                 std::pow(s.orientation.y - sign * t.orientation.y, 2) +
@@ -186,9 +187,10 @@ void check_body_parity(const std::string& label, const io::CaseData& data,
       "overflow %llu / %llu (%s, %.1f B/particle)\n",
       label.c_str(), cpu_run.particles.size(), start.body_count(), steps, cpu_substeps,
       gpu_substeps, travelled / dp, body.centre / dp, body.velocity, speed, body.angular_velocity,
-      spin, body.angular_velocity * extent, body.orientation, body.spring / dp, body.partner_mismatches,
-      particles.maximum_position / dp, particles.maximum_velocity, particles.maximum_density,
-      time_step_difference, static_cast<unsigned long long>(cpu_run.contact_overflow),
+      spin, body.angular_velocity * extent, body.orientation, body.spring / dp,
+      body.partner_mismatches, particles.maximum_position / dp, particles.maximum_velocity,
+      particles.maximum_density, time_step_difference,
+      static_cast<unsigned long long>(cpu_run.contact_overflow),
       static_cast<unsigned long long>(gpu_run.contact_overflow), gpu->name().c_str(),
       gpu->bytes_per_particle());
   std::fflush(stdout);
@@ -231,10 +233,10 @@ io::CaseData sphere_on_wall(int substeps_max) {
   scene.add_wall({{-0.02, -0.02, -kDp}, {0.02, 0.02, 0.0}});
   const double radius = 4 * kDp;
   const Vector3d centre{0.0, 0.0, radius + kDp};
-  scene.add_body({centre - Vector3d{radius, radius, radius}, centre + Vector3d{radius, radius, radius}},
-                 steel.name, steel.density,
-                 [&](const Vector3d& p) { return norm(p - centre) <= radius + 1e-9; },
-                 {0.0, 0.0, 0.02 * kDp});
+  scene.add_body(
+      {centre - Vector3d{radius, radius, radius}, centre + Vector3d{radius, radius, radius}},
+      steel.name, steel.density,
+      [&](const Vector3d& p) { return norm(p - centre) <= radius + 1e-9; }, {0.0, 0.0, 0.02 * kDp});
   return scene.build();
 }
 
@@ -270,8 +272,7 @@ io::CaseData cube_in_tank() {
   DemSceneBuilder scene(dp, {-0.03, -0.03, -0.03}, {0.12, 0.12, 0.1});
   scene.set_gravity({0.0, 0.0, -9.81});
   scene.parameters().speed_of_sound = 10.0 * std::sqrt(9.81 * 0.04);
-  scene.parameters().eos_b = scene.parameters().speed_of_sound *
-                             scene.parameters().speed_of_sound *
+  scene.parameters().eos_b = scene.parameters().speed_of_sound * scene.parameters().speed_of_sound *
                              scene.parameters().reference_density / scene.parameters().gamma;
   scene.parameters().rigid_substeps_max = 10;
   scene.materials().materials = {soft};
@@ -316,6 +317,5 @@ TEST_CASE("GPU body parity: two spheres colliding off-centre", "[gpu][parity][bo
 
 TEST_CASE("GPU body parity: a cube settling in a water tank", "[gpu][parity][bodies]") {
   if (skip_without_gpu("GPU body parity: cube in a tank")) return;
-  check_body_parity("cube in tank", cube_in_tank(), {{0, {0.0, 0.0, -0.05}, {0.0, 0.0, 0.0}}},
-                    150);
+  check_body_parity("cube in tank", cube_in_tank(), {{0, {0.0, 0.0, -0.05}, {0.0, 0.0, 0.0}}}, 150);
 }

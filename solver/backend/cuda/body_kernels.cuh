@@ -1,10 +1,11 @@
 // The kernels of moving rigid bodies and DCDEM contacts (CPU: openmp_rigid_bodies.{hpp,cpp} and
 // OpenmpBackend::step_symplectic). Thin loop bodies around the shared HOSTDEVICE physics:
-// count_dem_contacts and compute_dem_contacts (one thread per body particle), member_arm / rigid_member_pose /
-// total_body_load / body_mass_per_contact (physics/bodies/body_loads.hpp), rigid_body_half_state
-// and rigid_body_full_step (one thread per body), wrap_or_check_axis and check_particle.
-// The per-body force and torque sums are a segmented reduction: one warp per body over its
-// contiguous members [member_begin[b], member_begin[b+1]), in double, as the CPU sums them.
+// count_dem_contacts and compute_dem_contacts (one thread per body particle), member_arm /
+// rigid_member_pose / total_body_load / body_mass_per_contact (physics/bodies/body_loads.hpp),
+// rigid_body_half_state and rigid_body_full_step (one thread per body), wrap_or_check_axis and
+// check_particle. The per-body force and torque sums are a segmented reduction: one warp per body
+// over its contiguous members [member_begin[b], member_begin[b+1]), in double, as the CPU sums
+// them.
 #pragma once
 
 #include <cstdint>

@@ -398,12 +398,12 @@ class CudaBackend final : public Backend {
     cuda::StepCounters maxima{};
     download(&maxima, counters_.data(), 1);
     timer_.mark("rates");
-    double dt = choose_time_step(
-        settings_, {maxima.maximum_force, maxima.maximum_viscous_rate}, time, report);
+    double dt = choose_time_step(settings_, {maxima.maximum_force, maxima.maximum_viscous_rate},
+                                 time, report);
     int substeps = 1;
     if (contacts) {
-      const double limited = dem_substep_plan(dt, maxima.minimum_contact_time_step,
-                                              bodies_.substeps_max(), substeps);
+      const double limited =
+          dem_substep_plan(dt, maxima.minimum_contact_time_step, bodies_.substeps_max(), substeps);
       if (limited != dt) report.time_step = limited;
       dt = limited;
     }
@@ -418,8 +418,8 @@ class CudaBackend final : public Backend {
                   other_velocity_density_.data(), flags_.data(), counters_.data());
     timer_.mark("predictor");
     cuda::corrector_kernel<Kernel, true><<<blocks, cuda::kBlockSize>>>(
-        view(other_position_, other_velocity_density_), walker, model, kernel, count_, dt,
-        limits_, position_.data(), velocity_density_.data(), flags_.data(), counters_.data(),
+        view(other_position_, other_velocity_density_), walker, model, kernel, count_, dt, limits_,
+        position_.data(), velocity_density_.data(), flags_.data(), counters_.data(),
         bodies_.coupling(body_particle_mass));
     SCREE_CUDA_CHECK_LAUNCH("corrector_kernel");
     // The half state's count pass (as the CPU's compute_rates opens with it); with one sub-step

@@ -48,7 +48,8 @@ class CudaRigidBodies {
       member_near_.allocate(members, &bytes_);
       history_in_.allocate(members * kContactCapacity, &bytes_);
       history_out_.allocate(members * kContactCapacity, &bytes_);
-      for (auto* states : {&start_, &half_, &end_, &substep_}) states->allocate(body_count, &bytes_);
+      for (auto* states : {&start_, &half_, &end_, &substep_})
+        states->allocate(body_count, &bytes_);
       inertia_.allocate(body_count, &bytes_);
       fluid_load_.allocate(body_count, &bytes_);
       contact_load_.allocate(body_count, &bytes_);
@@ -151,8 +152,7 @@ class CudaRigidBodies {
   void start_pass(const DeviceParticleView& view, const CellNeighbourWalker& walker,
                   const float4* rates, float body_particle_mass, StepCounters* counters) {
     if (contacts()) count_pass(view, walker);
-    launch_member_pass(view, walker, rates, body_particle_mass, contacts(), 0.0f, -1.0f,
-                       counters);
+    launch_member_pass(view, walker, rates, body_particle_mass, contacts(), 0.0f, -1.0f, counters);
   }
 
   // The DEM alone (the half-step pass with one sub-step, and every sub-step), after its count
@@ -203,8 +203,8 @@ class CudaRigidBodies {
   void finish_step() { start_.swap(end_); }
 
   void copy_states(Pose from, Pose to) {
-    SCREE_CUDA_CHECK(cudaMemcpyAsync(states(to), states(from), start_.bytes(),
-                                     cudaMemcpyDeviceToDevice));
+    SCREE_CUDA_CHECK(
+        cudaMemcpyAsync(states(to), states(from), start_.bytes(), cudaMemcpyDeviceToDevice));
   }
 
  private:
@@ -252,8 +252,8 @@ class CudaRigidBodies {
   // The host model with its arrays replaced by the device copies. A new array in DemModel would
   // otherwise reach the kernels as a host pointer: the size check makes that a compile error
   // here (give the new array a device buffer, then update the size).
-  static_assert(sizeof(DemModel) == 4 * sizeof(std::uint32_t) + 5 * sizeof(void*) +
-                                        3 * sizeof(std::uint32_t) + 4,
+  static_assert(sizeof(DemModel) ==
+                    4 * sizeof(std::uint32_t) + 5 * sizeof(void*) + 3 * sizeof(std::uint32_t) + 4,
                 "DemModel changed: mirror its new fields on the device in CudaRigidBodies");
   DemModel dem_model() const {
     DemModel model = system_.dem_model();
@@ -266,23 +266,26 @@ class CudaRigidBodies {
   }
 
   MemberArrays member_arrays() const {
-    return {slots_.data(),         offsets_.data(),       fluid_force_.data(),
-            contact_force_.data(), member_weight_.data(), member_near_.data(),
-            member_count()};
+    return {slots_.data(),         offsets_.data(),     fluid_force_.data(), contact_force_.data(),
+            member_weight_.data(), member_near_.data(), member_count()};
   }
 
   BodyArrays body_arrays() const {
-    return {member_begin_.data(), inertia_.data(),           fluid_load_.data(),
-            contact_load_.data(), body_weight_.data(),       mass_per_contact_.data(),
-            body_near_.data(),    time_step_mass_.data(),    body_count()};
+    return {member_begin_.data(), inertia_.data(),        fluid_load_.data(),
+            contact_load_.data(), body_weight_.data(),    mass_per_contact_.data(),
+            body_near_.data(),    time_step_mass_.data(), body_count()};
   }
 
   RigidBodyState* states(Pose pose) const {
     switch (pose) {
-      case Pose::start: return start_.data();
-      case Pose::half: return half_.data();
-      case Pose::end: return end_.data();
-      default: return substep_.data();
+      case Pose::start:
+        return start_.data();
+      case Pose::half:
+        return half_.data();
+      case Pose::end:
+        return end_.data();
+      default:
+        return substep_.data();
     }
   }
 

@@ -57,10 +57,10 @@ __device__ __forceinline__ void store_snapshot(Vector3d* positions, float4* velo
 
 // Per-step results gathered on the device and read back once per step.
 struct StepCounters {
-  float maximum_force;             // max_a |dv_a/dt| (non-negative: compared as int bits)
-  float maximum_viscous_rate;      // max_a max_b |h v_ab.r_ab/(r^2+eta^2)|
-  std::uint32_t flagged;           // particles that left the domain or the density range
-  std::uint32_t first_non_finite;  // lowest index with a NaN/Inf state (n when none)
+  float maximum_force;              // max_a |dv_a/dt| (non-negative: compared as int bits)
+  float maximum_viscous_rate;       // max_a max_b |h v_ab.r_ab/(r^2+eta^2)|
+  std::uint32_t flagged;            // particles that left the domain or the density range
+  std::uint32_t first_non_finite;   // lowest index with a NaN/Inf state (n when none)
   float minimum_contact_time_step;  // min over body particles of the DEM bound (positive)
   std::uint32_t unused;
   unsigned long long contact_overflow;  // contacts beyond kContactCapacity in this step
