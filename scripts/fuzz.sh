@@ -33,6 +33,21 @@ while [[ $# -gt 0 ]]; do
 done
 if [[ -z "$seconds" ]]; then seconds=$([[ $ci == 1 ]] && echo 20 || echo 600); fi
 
+# clang and its libFuzzer runtime (Debian 12: clang, libclang-rt-14-dev), besides install-deps.sh.
+"$root/scripts/install-deps.sh" > /dev/null
+missing=()
+for package in clang libclang-rt-14-dev; do
+  dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" ||
+    missing+=("$package")
+done
+if [[ ${#missing[@]} -gt 0 ]]; then
+  SUDO=""
+  [[ "$(id -u)" -ne 0 ]] && SUDO="sudo"
+  echo "fuzz.sh: installing ${missing[*]}"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
 export CCACHE_DIR="${CCACHE_DIR:-$root/.cache/ccache}"
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DSCREE_FUZZ=ON \
@@ -65,8 +80,11 @@ for target in "${targets[@]}"; do
   max_len=16384
   [[ $target == mesh* ]] && max_len=65536
   status=0
+  # CI: a fixed seed, so that a run repeats the same mutations from the same corpus.
+  seed=()
+  [[ $ci == 1 ]] && seed=(-seed=1)
   "$executable" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len="$max_len" \
-    -print_final_stats=1 -artifact_prefix="$findings/" \
+    -print_final_stats=1 -artifact_prefix="$findings/" "${seed[@]}" \
     "$corpus" "$root/tests/fuzz/corpus/$target" > "$log" 2>&1 || status=$?
   executions=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
   rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)
