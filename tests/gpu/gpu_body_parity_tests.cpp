@@ -136,7 +136,8 @@ BodyDifference compare_bodies(const bodies::BodySystem& a, const bodies::BodySys
 
 // CPU (one thread) and GPU runs of the scene; checks that they agree to round-off.
 void check_body_parity(const std::string& label, const io::CaseData& data,
-                       const std::vector<InitialMotion>& motions, int steps) {
+                       const std::vector<InitialMotion>& motions, int steps,
+                       bool with_contacts = true) {
   const SolverSettings settings = make_solver_settings(data.parameters);
   const int threads = omp_get_max_threads();
   omp_set_num_threads(1);
@@ -198,8 +199,8 @@ void check_body_parity(const std::string& label, const io::CaseData& data,
   REQUIRE_FALSE(cpu_run.non_finite);
   REQUIRE_FALSE(gpu_run.non_finite);
   REQUIRE(gpu_run.time_steps.size() == cpu_run.time_steps.size());
-  CHECK(cpu_run.touched);  // the scene must exercise the contacts
-  CHECK(gpu_run.touched);
+  CHECK(cpu_run.touched == with_contacts);  // the scene must exercise the contacts (or none)
+  CHECK(gpu_run.touched == with_contacts);
   CHECK(substep_mismatches == 0);
   CHECK(time_step_difference < 1e-4);
   CHECK(gpu_run.contact_overflow == cpu_run.contact_overflow);
@@ -258,8 +259,9 @@ io::CaseData two_spheres() {
   return scene.build();
 }
 
-// A 4 x 4 x 3 particle block of density 2000 just above the floor of a tank of water 7 dp deep.
-io::CaseData cube_in_tank() {
+// A 4 x 4 x 3 particle block of density 2000 just above the floor of a tank of water 7 dp deep
+// (or, `floating`, of density 500 and 2 dp higher, moved by the fluid alone: RigidAlgorithm sph).
+io::CaseData cube_in_tank(bool floating = false) {
   const double dp = 0.005;
   io::MaterialRecord soft;
   soft.name = "soft";
@@ -268,13 +270,14 @@ io::CaseData cube_in_tank() {
   soft.restitution = 0.6;
   soft.kinetic_friction = 0.4;
   soft.static_friction = 0.5;
-  soft.density = 2000;
+  soft.density = floating ? 500 : 2000;
   DemSceneBuilder scene(dp, {-0.03, -0.03, -0.03}, {0.12, 0.12, 0.1});
   scene.set_gravity({0.0, 0.0, -9.81});
   scene.parameters().speed_of_sound = 10.0 * std::sqrt(9.81 * 0.04);
   scene.parameters().eos_b = scene.parameters().speed_of_sound * scene.parameters().speed_of_sound *
                              scene.parameters().reference_density / scene.parameters().gamma;
   scene.parameters().rigid_substeps_max = 10;
+  if (floating) scene.parameters().rigid_algorithm = "sph";
   scene.materials().materials = {soft};
   scene.materials().wall_material = soft.name;
   const double side = 0.08;  // interior [0, 0.08]^2, fluid 0 <= z <= 0.035
@@ -289,10 +292,12 @@ io::CaseData cube_in_tank() {
   scene.add_fluid({{b + dp, 0.0, 0.0}, {side, side, 0.035}}, surface);
   scene.add_fluid({{a, 0.0, 0.0}, {b, a - dp, 0.035}}, surface);
   scene.add_fluid({{a, b + dp, 0.0}, {b, side, 0.035}}, surface);
-  scene.add_fluid({{a, a, 3 * dp}, {b, b, 0.035}}, surface);
+  const double lift = floating ? 2 * dp : 0.0;
+  scene.add_fluid({{a, a, 0.0}, {b, b, lift - dp}}, surface);  // empty unless floating
+  scene.add_fluid({{a, a, 3 * dp + lift}, {b, b, 0.035}}, surface);
   // Three layers, the lowest 0.03 dp above touching the floor tiles (z = 0 is dp above them).
   scene.add_body({{a, a, dp}, {b, b, 3 * dp}}, soft.name, soft.density, {},
-                 {0.0, 0.0, 0.03 * dp - dp});
+                 {0.0, 0.0, 0.03 * dp - dp + lift});
   return scene.build();
 }
 
@@ -318,4 +323,11 @@ TEST_CASE("GPU body parity: two spheres colliding off-centre", "[gpu][parity][bo
 TEST_CASE("GPU body parity: a cube settling in a water tank", "[gpu][parity][bodies]") {
   if (skip_without_gpu("GPU body parity: cube in a tank")) return;
   check_body_parity("cube in tank", cube_in_tank(), {{0, {0.0, 0.0, -0.05}, {0.0, 0.0, 0.0}}}, 150);
+}
+
+TEST_CASE("GPU body parity: a light block moved by the water alone (RigidAlgorithm sph)",
+          "[gpu][parity][bodies]") {
+  if (skip_without_gpu("GPU body parity: floating block")) return;
+  check_body_parity("floating block (sph)", cube_in_tank(true),
+                    {{0, {0.02, 0.0, 0.05}, {0.0, 0.0, 2.0}}}, 150, false);
 }
