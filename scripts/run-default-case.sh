@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Sets everything up and runs the default case end to end: install dependencies, build, generate
-# the 2D dam break (Martin & Moyce), run it on the CPU (or the GPU when one is present), and print
-# the run summary. Output: out/dambreak2d (frames, run.json).
+# the debris demo (cases/debris_demo: a small dam break carrying 16 procedural granite rocks drawn
+# from a Fuller grading), run it on the GPU when one is present (else the CPU), then write the
+# ParaView files (particles and rock surfaces) and the rocks' trajectory plots.
+# Output: out/debris_demo (case/, frames/, run.json, body_poses.csv, vtk/, bodies/).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/install-deps.sh"
@@ -9,10 +11,12 @@ export CCACHE_DIR="${CCACHE_DIR:-$root/.cache/ccache}"
 cmake -S "$root" -B "$root/build" -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build "$root/build" -j "$(nproc)" --target scree-gencase scree-solver scree-postproc
 backend=auto
-output="$root/out/dambreak2d"
+output="$root/out/debris_demo"
 rm -rf "$output"
-"$root/scripts/scree" run "$root/cases/dambreak2d/case.xml" "$output" --backend "$backend"
+"$root/scripts/scree" run "$root/cases/debris_demo/case.xml" "$output" --backend "$backend"
 echo "run summary: $output/run.json"
 cat "$output/run.json"
-"$root/scripts/scree" postproc vtk "$output" --out "$output/vtk"
-echo "open in ParaView: $output/vtk/particles.pvd"
+"$root/scripts/scree" postproc vtk "$output" --case "$output/case" --out "$output/vtk"
+"$root/scripts/scree" postproc bodies "$output" --case "$output/case" --output "$output/bodies"
+echo "open in ParaView: $output/vtk/particles.pvd and $output/vtk/bodies.pvd"
+echo "rock trajectories: $output/bodies/trajectories.png"

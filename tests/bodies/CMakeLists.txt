@@ -1,4 +1,21 @@
 # Rigid bodies and DCDEM contacts (dry scenes built in memory, run on the CPU backend).
 scree_add_test(NAME body_tests LABELS unit
-  SOURCES restitution_tests.cpp friction_tests.cpp substep_tests.cpp dem_scene.cpp
+  SOURCES restitution_tests.cpp friction_tests.cpp substep_tests.cpp periodic_body_tests.cpp
+          dem_scene.cpp
   LIBRARIES scree_solver_app)
+
+# Wet scenes: minutes of CPU time, outside the CI labels (ctest -L slow).
+scree_add_test(NAME body_buoyancy_tests LABELS slow
+  SOURCES buoyancy_tests.cpp dem_scene.cpp
+  LIBRARIES scree_solver_app TIMEOUT 3600)
+
+# The cubes_dambreak case end to end (its cubes are STL meshes: needs the geometry library).
+if(TARGET scree_geometry)
+  scree_add_test(NAME cubes_dambreak_case_tests LABELS unit
+    SOURCES cubes_dambreak_case_tests.cpp
+    LIBRARIES scree_io TIMEOUT 900)
+  target_compile_definitions(cubes_dambreak_case_tests PRIVATE
+    SCREE_GENCASE_EXECUTABLE="$<TARGET_FILE:scree-gencase>"
+    SCREE_SOLVER_EXECUTABLE="$<TARGET_FILE:scree-solver>")
+  add_dependencies(cubes_dambreak_case_tests scree-gencase scree-solver)
+endif()

@@ -69,9 +69,11 @@ void DemSceneBuilder::add_wall(const LatticeBox& box) {
   for (const Vector3d& point : lattice_points(box, dp_)) walls_.push_back(point);
 }
 
-void DemSceneBuilder::add_fluid(const LatticeBox& box, double surface_height) {
+void DemSceneBuilder::add_fluid(const LatticeBox& box, double surface_height,
+                                const std::function<bool(const Vector3d&)>& excluded) {
   const io::CaseParameters& p = parameters_;
   for (const Vector3d& point : lattice_points(box, dp_)) {
+    if (excluded && excluded(point)) continue;
     const double depth = surface_height - point.z;
     const double pressure = p.reference_density * std::fabs(p.gravity[2]) * depth;
     const double density = p.reference_density * std::pow(1.0 + pressure / p.eos_b, 1.0 / p.gamma);

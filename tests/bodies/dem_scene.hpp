@@ -30,7 +30,9 @@ class DemSceneBuilder {
 
   void add_wall(const LatticeBox& box);
   // Fluid at rest on the lattice of the box, hydrostatic density below `surface_height`.
-  void add_fluid(const LatticeBox& box, double surface_height);
+  // Points where `excluded` holds (a body's place) are left out.
+  void add_fluid(const LatticeBox& box, double surface_height,
+                 const std::function<bool(const Vector3d&)>& excluded = {});
   // A body of the lattice points in the box for which `inside` holds (all when empty).
   std::uint32_t add_body(const LatticeBox& box, const std::string& material, double density,
                          const std::function<bool(const Vector3d&)>& inside = {},

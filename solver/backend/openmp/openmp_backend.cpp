@@ -13,6 +13,7 @@
 #include "solver/integrators/time_step.hpp"
 #include "solver/integrators/verlet.hpp"
 #include "solver/neighbors/counting_sort.hpp"
+#include "solver/physics/bodies/body_loads.hpp"
 #include "solver/physics/kernels/cubic_spline.hpp"
 #include "solver/physics/kernels/wendland_c2.hpp"
 #include "solver/physics/particle_kind.hpp"
@@ -300,16 +301,10 @@ class OpenmpBackend final : public Backend {
   // number of DEM sub-steps inside it, at most RigidSubstepsMax.
   double limit_for_contacts(double dt, double contact_time_step, int& substeps,
                             StepReport& report) {
-    substeps = 1;
-    if (!(contact_time_step < dt)) return dt;
-    const int substeps_max = bodies_.substeps_max();
-    if (dt > substeps_max * contact_time_step) {
-      dt = substeps_max * contact_time_step;
-      report.time_step = dt;
-    }
-    substeps = static_cast<int>(std::ceil(dt / contact_time_step - 1e-9));
-    if (substeps < 1) substeps = 1;
-    return dt;
+    const double limited =
+        dem_substep_plan(dt, contact_time_step, bodies_.substeps_max(), substeps);
+    if (limited != dt) report.time_step = limited;
+    return limited;
   }
 
   // The DEM sub-steps of one fluid step (solver/bodies/README.md): the bodies advance from the

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "solver/backend/particle_checks.hpp"
+#include "solver/physics/bodies/body_loads.hpp"
 #include "solver/physics/particle_kind.hpp"
 
 namespace scree {
@@ -44,9 +45,8 @@ void OpenmpRigidBodies::update_masses_per_contact() {
     }
     system_.contact_weight[b] = static_cast<float>(weight);
     system_.near_weight[b] = static_cast<float>(near);
-    system_.mass_per_contact[b] =
-        static_cast<float>(system_.inertia[b].mass / std::max(1.0, weight));
-    system_.time_step_mass[b] = static_cast<float>(system_.inertia[b].mass / std::max(1.0, near));
+    system_.mass_per_contact[b] = body_mass_per_contact(system_.inertia[b].mass, weight);
+    system_.time_step_mass[b] = body_mass_per_contact(system_.inertia[b].mass, near);
   }
 }
 
@@ -62,7 +62,7 @@ void OpenmpRigidBodies::sum_loads(const std::vector<RigidBodyState>& states, boo
     Vector3d contact_force_sum{0, 0, 0}, contact_torque{0, 0, 0};
     double weight = 0.0;
     for (std::uint32_t m = system_.member_begin[b]; m < system_.member_begin[b + 1]; ++m) {
-      const Vector3d arm = rotate(states[b].orientation, to_double(system_.member_offsets[m]));
+      const Vector3d arm = member_arm(states[b].orientation, system_.member_offsets[m]);
       if (with_fluid) {
         const Vector3d force = to_double(fluid_force[m]);
         fluid_force_sum += force;
@@ -79,8 +79,7 @@ void OpenmpRigidBodies::sum_loads(const std::vector<RigidBodyState>& states, boo
     if (with_contacts) {
       contact_loads[b] = {contact_force_sum, contact_torque};
       system_.contact_weight[b] = static_cast<float>(weight);
-      system_.mass_per_contact[b] =
-          static_cast<float>(system_.inertia[b].mass / std::max(1.0, weight));
+      system_.mass_per_contact[b] = body_mass_per_contact(system_.inertia[b].mass, weight);
       system_.dem_force[b] = contact_force_sum;
       system_.dem_torque[b] = contact_torque;
     }
@@ -92,10 +91,8 @@ std::vector<BodyLoad> OpenmpRigidBodies::total_loads(const std::vector<BodyLoad>
                                                      const Vector3f& gravity) const {
   std::vector<BodyLoad> total(system_.body_count());
   const Vector3d g = to_double(gravity);
-  for (std::size_t b = 0; b < total.size(); ++b) {
-    total[b].force = fluid_loads[b].force + contact_loads[b].force + system_.inertia[b].mass * g;
-    total[b].torque = fluid_loads[b].torque + contact_loads[b].torque;
-  }
+  for (std::size_t b = 0; b < total.size(); ++b)
+    total[b] = total_body_load(fluid_loads[b], contact_loads[b], system_.inertia[b].mass, g);
   return total;
 }
 
@@ -108,13 +105,13 @@ void OpenmpRigidBodies::place_particles(const std::vector<RigidBodyState>& state
     const RigidBodyState& body = states[b];
     for (std::uint32_t m = system_.member_begin[b]; m < system_.member_begin[b + 1]; ++m) {
       const std::uint32_t slot = member_slot_[m];
-      const Vector3d arm = rotate(body.orientation, to_double(system_.member_offsets[m]));
-      Vector3d position = body.centre + arm;
+      const MemberPose pose = rigid_member_pose(body, system_.member_offsets[m]);
+      Vector3d position = pose.position;
       wrap_or_check_axis(position.x, limits.domain_min.x, limits.domain_max.x, limits.periodic[0]);
       wrap_or_check_axis(position.y, limits.domain_min.y, limits.domain_max.y, limits.periodic[1]);
       wrap_or_check_axis(position.z, limits.domain_min.z, limits.domain_max.z, limits.periodic[2]);
       state.position[slot] = position;
-      state.velocity[slot] = to_float(body.velocity + cross(body.angular_velocity, arm));
+      state.velocity[slot] = pose.velocity;
     }
   }
 }

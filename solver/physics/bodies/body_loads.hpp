@@ -1,6 +1,5 @@
-// The small per-body and per-member steps around rigid_body_motion.hpp that both backends take
-// (solver/backend/openmp/openmp_rigid_bodies.cpp writes the same expressions inline; the CUDA
-// backend calls these): the torque arm and rigid pose of a body particle, the total load of a
+// The small per-body and per-member steps around rigid_body_motion.hpp that both backends take:
+// the torque arm and rigid pose of a body particle, the total load of a
 // body, its mass per contact, and how many DEM sub-steps a fluid step takes.
 //   arm:   a_k = rotate(q, d_k);  pose: r_k = R + a_k,  v_k = V + Omega x a_k
 //   load:  F = F_fluid + F_contact + M g,  T = T_fluid + T_contact
