@@ -15,5 +15,5 @@
   </geometry>
   <execution StepAlgorithm="symplectic" Kernel="wendland" ViscoTreatment="artificial" Visco="0.05"
              DensityDT="fourtakas" DensityDTvalue="0.1" RigidAlgorithm="dem"
-             TimeMax="0.4" TimeOut="0.02"/>
+             TimeMax="0.3" TimeOut="0.02"/>
 </case>
