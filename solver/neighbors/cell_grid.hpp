@@ -107,27 +107,62 @@ struct CellNeighbourWalker {
   SCREE_HOSTDEVICE SCREE_FORCEINLINE void for_each_segment(const Vector3d& position,
                                                            Visit&& visit) const {
     const CellCoordinates centre = grid.cell_of(position);
-    const int range_x = grid.search_range[0];
-    for (int dz = -grid.search_range[2]; dz <= grid.search_range[2]; ++dz) {
+    const int low[3] = {-grid.search_range[0], -grid.search_range[1], -grid.search_range[2]};
+    const int high[3] = {grid.search_range[0], grid.search_range[1], grid.search_range[2]};
+    walk(centre, low, high, visit);
+  }
+
+  // The same walk restricted to the cells that meet the box of half-width `radius` around
+  // `position` (radius <= the support): for searches shorter than the kernel's, such as the
+  // DEM's contacts within about 2.5 dp. Visits a subset of for_each_segment's runs, in the same
+  // order.
+  template <class Visit>
+  SCREE_HOSTDEVICE SCREE_FORCEINLINE void for_each_segment_within(const Vector3d& position,
+                                                                  double radius,
+                                                                  Visit&& visit) const {
+    const CellCoordinates centre = grid.cell_of(position);
+    const double coordinate[3] = {position.x - grid.origin.x, position.y - grid.origin.y,
+                                  position.z - grid.origin.z};
+    const double inverse[3] = {grid.inverse_cell_size.x, grid.inverse_cell_size.y,
+                               grid.inverse_cell_size.z};
+    const int centre_index[3] = {centre.x, centre.y, centre.z};
+    int low[3], high[3];
+    for (int axis = 0; axis < 3; ++axis) {
+      const int range = grid.search_range[axis];
+      int from =
+          static_cast<int>(floor((coordinate[axis] - radius) * inverse[axis])) - centre_index[axis];
+      int to =
+          static_cast<int>(floor((coordinate[axis] + radius) * inverse[axis])) - centre_index[axis];
+      low[axis] = from < -range ? -range : (from > 0 ? 0 : from);
+      high[axis] = to > range ? range : (to < 0 ? 0 : to);
+    }
+    walk(centre, low, high, visit);
+  }
+
+ private:
+  template <class Visit>
+  SCREE_HOSTDEVICE SCREE_FORCEINLINE void walk(const CellCoordinates& centre, const int low[3],
+                                               const int high[3], Visit&& visit) const {
+    for (int dz = low[2]; dz <= high[2]; ++dz) {
       int cell_z = centre.z + dz;
       double shift_z;
       if (!grid.wrap(2, cell_z, shift_z)) continue;
-      for (int dy = -grid.search_range[1]; dy <= grid.search_range[1]; ++dy) {
+      for (int dy = low[1]; dy <= high[1]; ++dy) {
         int cell_y = centre.y + dy;
         double shift_y;
         if (!grid.wrap(1, cell_y, shift_y)) continue;
         if (!grid.periodic[0]) {
-          const int first = centre.x - range_x < 0 ? 0 : centre.x - range_x;
+          const int first = centre.x + low[0] < 0 ? 0 : centre.x + low[0];
           const int last =
-              centre.x + range_x >= grid.counts[0] ? grid.counts[0] - 1 : centre.x + range_x;
+              centre.x + high[0] >= grid.counts[0] ? grid.counts[0] - 1 : centre.x + high[0];
           visit(cell_begin[grid.linear_index(first, cell_y, cell_z)],
                 cell_begin[grid.linear_index(last, cell_y, cell_z) + 1],
                 Vector3d{0.0, shift_y, shift_z});
           continue;
         }
         // Periodic x: up to three runs (wrapped below, inside, wrapped above).
-        const int first = centre.x - range_x;
-        const int last = centre.x + range_x;
+        const int first = centre.x + low[0];
+        const int last = centre.x + high[0];
         const int inside_first = first < 0 ? 0 : first;
         const int inside_last = last >= grid.counts[0] ? grid.counts[0] - 1 : last;
         visit(cell_begin[grid.linear_index(inside_first, cell_y, cell_z)],

@@ -32,6 +32,10 @@ struct DemParticleResult {
   std::uint32_t overflow = 0;        // contacts beyond kContactCapacity (dropped springs)
 };
 
+// Everything a body particle's contacts need lies within sqrt(6) dp: other bodies' particles
+// within 2 dp, wall tiles up to 2 dp high and dp aside on both tangent axes.
+inline constexpr float kDemSearchRadius = 2.45f;
+
 namespace dem_detail {
 
 SCREE_HOSTDEVICE SCREE_FORCEINLINE ContactRecord find_record(const ContactRecord* history,
@@ -89,8 +93,9 @@ SCREE_HOSTDEVICE DemContactCount count_dem_contacts(std::uint32_t i, const View&
   const Vector3d position_i = particles.position(i);
   const float dp = model.contact_distance;
   DemContactCount count;
-  walker.for_each_segment(
-      position_i, [&](std::uint32_t begin, std::uint32_t end, const Vector3d& shift) {
+  walker.for_each_segment_within(
+      position_i, kDemSearchRadius * dp,
+      [&](std::uint32_t begin, std::uint32_t end, const Vector3d& shift) {
         const Vector3d shifted_i = position_i - shift;
         for (std::uint32_t j = begin; j < end; ++j) {
           const std::uint32_t kind_j = particles.kind(j);
@@ -146,81 +151,83 @@ SCREE_HOSTDEVICE DemParticleResult compute_dem_contacts(std::uint32_t i, const V
   float wall_overlap = 0.0f;
   const ContactPairParameters& wall_pair = model.pair(material_i, model.wall_material);
 
-  walker.for_each_segment(position_i, [&](std::uint32_t begin, std::uint32_t end,
-                                          const Vector3d& shift) {
-    const Vector3d shifted_i = position_i - shift;
-    for (std::uint32_t j = begin; j < end; ++j) {
-      const std::uint32_t kind_j = particles.kind(j);
-      const ParticleType type_j = particle_type(kind_j);
-      if (type_j == ParticleType::fluid) continue;
-      const Vector3f r_ij = to_float(shifted_i - particles.position(j));
-      if (type_j == ParticleType::boundary) {
-        const std::uint32_t id_j = particles.id(j);
-        if (id_j >= model.wall_count) continue;
-        const Vector3f n = model.wall_normals[id_j];
-        float height, weight;
-        if (!dem_detail::wall_tile(r_ij, n, dp, height, weight)) continue;
-        const float overlap_rate = -dot(velocity_i, n);
-        if (height >= dp) {  // approaching within dp of touching: bounds the step already
-          if (overlap_rate > 0.0f) {
-            const float step =
-                contact_time_step(wall_pair, radius, 0.0f, overlap_rate, step_mass_i);
+  walker.for_each_segment_within(
+      position_i, kDemSearchRadius * dp,
+      [&](std::uint32_t begin, std::uint32_t end, const Vector3d& shift) {
+        const Vector3d shifted_i = position_i - shift;
+        for (std::uint32_t j = begin; j < end; ++j) {
+          const std::uint32_t kind_j = particles.kind(j);
+          const ParticleType type_j = particle_type(kind_j);
+          if (type_j == ParticleType::fluid) continue;
+          const Vector3f r_ij = to_float(shifted_i - particles.position(j));
+          if (type_j == ParticleType::boundary) {
+            const std::uint32_t id_j = particles.id(j);
+            if (id_j >= model.wall_count) continue;
+            const Vector3f n = model.wall_normals[id_j];
+            float height, weight;
+            if (!dem_detail::wall_tile(r_ij, n, dp, height, weight)) continue;
+            const float overlap_rate = -dot(velocity_i, n);
+            if (height >= dp) {  // approaching within dp of touching: bounds the step already
+              if (overlap_rate > 0.0f) {
+                const float step =
+                    contact_time_step(wall_pair, radius, 0.0f, overlap_rate, step_mass_i);
+                result.time_step = step < result.time_step ? step : result.time_step;
+              }
+              continue;
+            }
+            const float overlap = dp - height;
+            const float normal_force =
+                hertz_normal_force(wall_pair, radius, overlap, overlap_rate, mass_i);
+            wall_normal_force += (weight * normal_force) * n;
+            wall_normal_sum += weight * n;
+            wall_weight += weight;
+            wall_overlap += weight * overlap;
+            const float step = contact_time_step(
+                wall_pair, radius, overlap, overlap_rate > 0.0f ? overlap_rate : 0.0f, step_mass_i);
             result.time_step = step < result.time_step ? step : result.time_step;
+            continue;
           }
-          continue;
+          // Another body's particle.
+          const std::uint32_t body_j = particle_body_index(kind_j);
+          if (body_j == body_i) continue;
+          const float distance_squared = squared_norm(r_ij);
+          const float support = 2.0f * dp;
+          if (distance_squared >= support * support || distance_squared < 1e-30f) continue;
+          const float distance = sqrtf(distance_squared);
+          const Vector3f n = (1.0f / distance) * r_ij;
+          const Vector3f v_ij = velocity_i - particles.velocity(j);
+          const float overlap_rate = -dot(v_ij, n);
+          const float mass_j = model.body_mass_per_contact[body_j];
+          const float mass = mass_i * mass_j / (mass_i + mass_j);
+          const float step_mass_j = model.body_time_step_mass[body_j];
+          const float step_mass = step_mass_i * step_mass_j / (step_mass_i + step_mass_j);
+          const ContactPairParameters& pair = model.pair(material_i, model.body_material[body_j]);
+          const float overlap = dp - distance;
+          // Approaching pairs within 2 dp bound the step before they touch, so that a fast impact
+          // starts with steps short enough for it.
+          const float step =
+              contact_time_step(pair, radius, overlap > 0.0f ? overlap : 0.0f,
+                                overlap_rate > 0.0f ? overlap_rate : 0.0f, step_mass);
+          result.time_step = step < result.time_step ? step : result.time_step;
+          if (overlap <= 0.0f) continue;
+          const float normal_force = hertz_normal_force(pair, radius, overlap, overlap_rate, mass);
+          ContactRecord record = dem_detail::find_record(history_in, particles.id(j));
+          ContactRecord committed = record;
+          const Vector3f tangential = tangential_force(pair, radius, overlap, normal_force, mass, n,
+                                                       v_ij, spring_dt, record);
+          result.force += normal_force * n + tangential;
+          result.contact_weight += 1.0f;
+          if (commit_dt >= 0.0f) {
+            if (written < kContactCapacity) {
+              tangential_force(pair, radius, overlap, normal_force, mass, n, v_ij, commit_dt,
+                               committed);
+              history_out[written++] = committed;
+            } else {
+              ++result.overflow;
+            }
+          }
         }
-        const float overlap = dp - height;
-        const float normal_force =
-            hertz_normal_force(wall_pair, radius, overlap, overlap_rate, mass_i);
-        wall_normal_force += (weight * normal_force) * n;
-        wall_normal_sum += weight * n;
-        wall_weight += weight;
-        wall_overlap += weight * overlap;
-        const float step = contact_time_step(
-            wall_pair, radius, overlap, overlap_rate > 0.0f ? overlap_rate : 0.0f, step_mass_i);
-        result.time_step = step < result.time_step ? step : result.time_step;
-        continue;
-      }
-      // Another body's particle.
-      const std::uint32_t body_j = particle_body_index(kind_j);
-      if (body_j == body_i) continue;
-      const float distance_squared = squared_norm(r_ij);
-      const float support = 2.0f * dp;
-      if (distance_squared >= support * support || distance_squared < 1e-30f) continue;
-      const float distance = sqrtf(distance_squared);
-      const Vector3f n = (1.0f / distance) * r_ij;
-      const Vector3f v_ij = velocity_i - particles.velocity(j);
-      const float overlap_rate = -dot(v_ij, n);
-      const float mass_j = model.body_mass_per_contact[body_j];
-      const float mass = mass_i * mass_j / (mass_i + mass_j);
-      const float step_mass_j = model.body_time_step_mass[body_j];
-      const float step_mass = step_mass_i * step_mass_j / (step_mass_i + step_mass_j);
-      const ContactPairParameters& pair = model.pair(material_i, model.body_material[body_j]);
-      const float overlap = dp - distance;
-      // Approaching pairs within 2 dp bound the step before they touch, so that a fast impact
-      // starts with steps short enough for it.
-      const float step = contact_time_step(pair, radius, overlap > 0.0f ? overlap : 0.0f,
-                                           overlap_rate > 0.0f ? overlap_rate : 0.0f, step_mass);
-      result.time_step = step < result.time_step ? step : result.time_step;
-      if (overlap <= 0.0f) continue;
-      const float normal_force = hertz_normal_force(pair, radius, overlap, overlap_rate, mass);
-      ContactRecord record = dem_detail::find_record(history_in, particles.id(j));
-      ContactRecord committed = record;
-      const Vector3f tangential =
-          tangential_force(pair, radius, overlap, normal_force, mass, n, v_ij, spring_dt, record);
-      result.force += normal_force * n + tangential;
-      result.contact_weight += 1.0f;
-      if (commit_dt >= 0.0f) {
-        if (written < kContactCapacity) {
-          tangential_force(pair, radius, overlap, normal_force, mass, n, v_ij, commit_dt,
-                           committed);
-          history_out[written++] = committed;
-        } else {
-          ++result.overflow;
-        }
-      }
-    }
-  });
+      });
 
   if (wall_weight > 0.0f) {
     const float normal_force = norm(wall_normal_force);
