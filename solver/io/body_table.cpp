@@ -44,26 +44,8 @@ void visit_body_record(Record& body, Visitor&& visit) {
 // Fills `body` from the entries of its section; every key is required, none may be unknown.
 void parse_body_section(const std::map<std::string, KeyValueEntry>& entries, int section_line,
                         const std::string& source, BodyRecord& body) {
-  std::size_t known = 0;
-  visit_body_record(body, [&](const std::string& key, auto& value) {
-    const auto found = entries.find(key);
-    if (found == entries.end()) {
-      fail_at(source, section_line,
-              "[body " + std::to_string(body.index) + "] has no '" + key + "'");
-    }
-    parse_value(found->second, value, source, key);
-    ++known;
-  });
-  if (known != entries.size()) {
-    for (const auto& [key, entry] : entries) {
-      bool is_known = false;
-      // A named reference: lambdas capture structured bindings only from C++20 (clang refuses).
-      const std::string& entry_key = key;
-      visit_body_record(body,
-                        [&](const std::string& name, auto&) { is_known |= name == entry_key; });
-      if (!is_known) fail_at(source, entry.line, "unknown key '" + key + "'");
-    }
-  }
+  parse_section_record(entries, section_line, "body " + std::to_string(body.index), source, body,
+                       [](auto& record, auto&& visit) { visit_body_record(record, visit); });
   if (!(body.density > 0)) fail_at(source, entries.at("density").line, "density must be positive");
   if (body.fill != "solid" && body.fill != "shell")
     fail_at(source, entries.at("fill").line, "fill must be solid or shell");

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdint>
+#include <map>
 #include <ostream>
 #include <string>
 
@@ -47,5 +48,30 @@ void parse_value(const KeyValueEntry& entry, std::array<double, 9>& values,
                  const std::string& source, const std::string& key);
 void parse_value(const KeyValueEntry& entry, std::array<bool, 3>& values, const std::string& source,
                  const std::string& key);
+
+// Fills a record from the entries of one "[title]" section (starting at `section_line`):
+// `visit_all(record, visit)` names every key of the record with its member; each is required
+// and parsed with parse_value, and a key it does not name is refused. Used by the sections of
+// bodies.txt and materials.txt.
+template <class Record, class VisitAll>
+void parse_section_record(const std::map<std::string, KeyValueEntry>& entries, int section_line,
+                          const std::string& title, const std::string& source, Record& record,
+                          VisitAll&& visit_all) {
+  std::size_t known = 0;
+  visit_all(record, [&](const std::string& key, auto& value) {
+    const auto found = entries.find(key);
+    if (found == entries.end())
+      fail_at(source, section_line, "[" + title + "] has no '" + key + "'");
+    parse_value(found->second, value, source, key);
+    ++known;
+  });
+  if (known == entries.size()) return;
+  for (const auto& entry : entries) {
+    bool is_known = false;
+    visit_all(record, [&](const std::string& name, auto&) { is_known |= name == entry.first; });
+    if (!is_known)
+      fail_at(source, entry.second.line, "unknown key '" + entry.first + "' in [" + title + "]");
+  }
+}
 
 }  // namespace scree::io

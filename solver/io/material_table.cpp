@@ -41,28 +41,6 @@ struct Section {
   std::map<std::string, KeyValueEntry> entries;
 };
 
-template <class Record, class VisitAll>
-void parse_section(const Section& section, const std::string& source, Record& record,
-                   VisitAll&& visit_all) {
-  std::size_t known = 0;
-  visit_all(record, [&](const std::string& key, auto& value) {
-    const auto found = section.entries.find(key);
-    if (found == section.entries.end())
-      fail_at(source, section.line, "[" + section.title + "] has no '" + key + "'");
-    parse_value(found->second, value, source, key);
-    ++known;
-  });
-  if (known == section.entries.size()) return;
-  for (const auto& [key, entry] : section.entries) {
-    bool is_known = false;
-    // A named reference: lambdas capture structured bindings only from C++20 (clang refuses).
-    const std::string& entry_key = key;
-    visit_all(record, [&](const std::string& name, auto&) { is_known |= name == entry_key; });
-    if (!is_known)
-      fail_at(source, entry.line, "unknown key '" + key + "' in [" + section.title + "]");
-  }
-}
-
 int line_of(const Section& section, const std::string& key) {
   const auto found = section.entries.find(key);
   return found == section.entries.end() ? section.line : found->second.line;
@@ -201,8 +179,8 @@ MaterialTable parse_material_table(const std::string& text, const std::string& s
 
   for (const Section& section : material_sections) {
     MaterialRecord material;
-    parse_section(section, source, material,
-                  [](auto& record, auto&& visit) { visit_material(record, visit); });
+    parse_section_record(section.entries, section.line, section.title, source, material,
+                         [](auto& record, auto&& visit) { visit_material(record, visit); });
     if (table.find(material.name))
       fail_at(source, line_of(section, "name"), "material '" + material.name + "' given twice");
     if (!(material.young_modulus > 0.0))
@@ -220,8 +198,8 @@ MaterialTable parse_material_table(const std::string& text, const std::string& s
             "wall_material '" + table.wall_material + "' is not one of the materials below");
   for (const Section& section : pair_sections) {
     MaterialPairRecord pair;
-    parse_section(section, source, pair,
-                  [](auto& record, auto&& visit) { visit_pair(record, visit); });
+    parse_section_record(section.entries, section.line, section.title, source, pair,
+                         [](auto& record, auto&& visit) { visit_pair(record, visit); });
     for (const std::string* name : {&pair.a, &pair.b}) {
       if (!table.find(*name))
         fail_at(source, line_of(section, name == &pair.a ? "a" : "b"),
