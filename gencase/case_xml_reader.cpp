@@ -36,30 +36,11 @@ namespace {
 using tinyxml2::XMLElement;
 using tinyxml2::XMLNode;
 
-SourceLocation location_of(const XMLElement& element, const std::string& file) {
-  return {file, element.GetLineNum(), std::string("<") + element.Name() + ">"};
-}
-
-// The child elements of `parent`, rejecting stray text (comments are fine).
-std::vector<const XMLElement*> child_elements(const XMLElement& parent, const std::string& file) {
-  std::vector<const XMLElement*> children;
-  for (const XMLNode* node = parent.FirstChild(); node != nullptr; node = node->NextSibling()) {
-    if (const XMLElement* element = node->ToElement()) {
-      children.push_back(element);
-    } else if (const tinyxml2::XMLText* text = node->ToText()) {
-      const std::string value = text->Value();
-      if (value.find_first_not_of(" \t\r\n") != std::string::npos) {
-        throw GencaseError({file, text->GetLineNum(), location_of(parent, file).element},
-                           "unexpected text '" + value +
-                               "'; values go in attributes, e.g. <box min=\"0 0 0\" .../>");
-      }
-    }
-  }
-  return children;
-}
+// How a value is written, for the message on stray text.
+const char* const kValueExample = "<box min=\"0 0 0\" .../>";
 
 void require_no_children(const XMLElement& element, const std::string& file) {
-  const auto children = child_elements(element, file);
+  const auto children = child_elements(element, file, kValueExample);
   if (!children.empty()) {
     throw GencaseError(location_of(*children.front(), file),
                        std::string("unexpected element inside <") + element.Name() +
@@ -384,7 +365,7 @@ void read_geometry(const XMLElement& element, const ReadOptions& options,
                 "); reduce dp or enlarge the domain");
   }
   attributes.finish();
-  for (const XMLElement* child : child_elements(element, description.source_file)) {
+  for (const XMLElement* child : child_elements(element, description.source_file, kValueExample)) {
     const std::string name = to_lower(child->Name());
     if (name == "box") {
       description.boxes.push_back(read_box(*child, description));
@@ -498,8 +479,9 @@ void read_execution(const XMLElement& element, CaseDescription& description) {
   require(p.cell_divisions == 1 || p.cell_divisions == 2, a, "CellDivisions must be 1 or 2");
   if (const auto algorithm = a.take("RigidAlgorithm")) p.rigid_algorithm = *algorithm;
   require(p.rigid_algorithm == "fixed" || p.rigid_algorithm == "sph" || p.rigid_algorithm == "dem",
-          a, "RigidAlgorithm must be fixed (bodies held), sph (moved by the fluid) or dem (fluid "
-             "and contacts)");
+          a,
+          "RigidAlgorithm must be fixed (bodies held), sph (moved by the fluid) or dem (fluid "
+          "and contacts)");
   if (const auto substeps = a.integer("RigidSubstepsMax")) p.rigid_substeps_max = *substeps;
   require(p.rigid_substeps_max >= 1, a,
           "RigidSubstepsMax must be at least 1 (1: the contact time step bounds the fluid's)");
@@ -543,7 +525,7 @@ CaseDescription read_document(const tinyxml2::XMLDocument& document, const std::
 
   // Each section at most once; geometry and execution are required.
   std::map<std::string, const XMLElement*> sections;
-  for (const XMLElement* child : child_elements(*root, source)) {
+  for (const XMLElement* child : child_elements(*root, source, kValueExample)) {
     const std::string name = to_lower(child->Name());
     if (name != "constants" && name != "materials" && name != "geometry" && name != "periodic" &&
         name != "execution") {

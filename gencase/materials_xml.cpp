@@ -22,27 +22,8 @@ namespace {
 using tinyxml2::XMLElement;
 using tinyxml2::XMLNode;
 
-SourceLocation location_of(const XMLElement& element, const std::string& file) {
-  return {file, element.GetLineNum(), std::string("<") + element.Name() + ">"};
-}
-
-// The child elements of `parent`, rejecting stray text (comments are fine).
-std::vector<const XMLElement*> child_elements(const XMLElement& parent, const std::string& file) {
-  std::vector<const XMLElement*> children;
-  for (const XMLNode* node = parent.FirstChild(); node != nullptr; node = node->NextSibling()) {
-    if (const XMLElement* element = node->ToElement()) {
-      children.push_back(element);
-    } else if (const tinyxml2::XMLText* text = node->ToText()) {
-      const std::string value = text->Value();
-      if (value.find_first_not_of(" \t\r\n") != std::string::npos) {
-        throw GencaseError({file, text->GetLineNum(), location_of(parent, file).element},
-                           "unexpected text '" + value +
-                               "'; values go in attributes, e.g. <Restt value=\"0.8\"/>");
-      }
-    }
-  }
-  return children;
-}
+// How a value is written, for the message on stray text.
+const char* const kValueExample = "<Restt value=\"0.8\"/>";
 
 // One value element of a property or pair: <Restt value="0.8"/>.
 struct ValueElement {
@@ -57,7 +38,7 @@ std::map<std::string, ValueElement> read_values(const XMLElement& parent, const 
   std::map<std::string, ValueElement> values;
   std::string allowed_list;
   for (const std::string& name : allowed) allowed_list += (allowed_list.empty() ? "" : ", ") + name;
-  for (const XMLElement* child : child_elements(parent, file)) {
+  for (const XMLElement* child : child_elements(parent, file, kValueExample)) {
     const std::string name = to_lower(child->Name());
     const bool known = std::any_of(allowed.begin(), allowed.end(),
                                    [&](const std::string& a) { return to_lower(a) == name; });
@@ -76,7 +57,7 @@ std::map<std::string, ValueElement> read_values(const XMLElement& parent, const 
     element.location = attributes.location();
     element.value = attributes.required_number("value");
     attributes.finish();
-    if (!child_elements(*child, file).empty()) {
+    if (!child_elements(*child, file, kValueExample).empty()) {
       attributes.fail("takes the attribute value=\"...\" only, no elements inside");
     }
     values[name] = element;
@@ -218,7 +199,7 @@ MaterialLibrary parse_materials_xml(const std::string& text, const std::string& 
   MaterialLibrary library;
   library.source_file = source;
   std::vector<SourceLocation> pair_locations;
-  for (const XMLElement* child : child_elements(*root, source)) {
+  for (const XMLElement* child : child_elements(*root, source, kValueExample)) {
     const std::string name = to_lower(child->Name());
     if (name == "property") {
       io::MaterialRecord material = read_property(*child, source);

@@ -181,4 +181,28 @@ void XmlAttributes::finish() const {
   }
 }
 
+SourceLocation location_of(const tinyxml2::XMLElement& element, const std::string& file) {
+  return {file, element.GetLineNum(), std::string("<") + element.Name() + ">"};
+}
+
+std::vector<const tinyxml2::XMLElement*> child_elements(const tinyxml2::XMLElement& parent,
+                                                        const std::string& file,
+                                                        const std::string& example) {
+  std::vector<const tinyxml2::XMLElement*> children;
+  for (const tinyxml2::XMLNode* node = parent.FirstChild(); node != nullptr;
+       node = node->NextSibling()) {
+    if (const tinyxml2::XMLElement* element = node->ToElement()) {
+      children.push_back(element);
+    } else if (const tinyxml2::XMLText* text = node->ToText()) {
+      const std::string value = text->Value();
+      if (value.find_first_not_of(" \t\r\n") != std::string::npos) {
+        throw GencaseError(
+            {file, text->GetLineNum(), location_of(parent, file).element},
+            "unexpected text '" + value + "'; values go in attributes, e.g. " + example);
+      }
+    }
+  }
+  return children;
+}
+
 }  // namespace scree::gencase

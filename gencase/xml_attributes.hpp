@@ -60,4 +60,13 @@ class XmlAttributes {
 
 std::string to_lower(const std::string& text);
 
+// Where `element` is: the file, its line and "<name>".
+SourceLocation location_of(const tinyxml2::XMLElement& element, const std::string& file);
+
+// The child elements of `parent`, refusing stray text (comments are fine) with a message that
+// ends with `example`, how a value is written instead (e.g. <box min="0 0 0" .../>).
+std::vector<const tinyxml2::XMLElement*> child_elements(const tinyxml2::XMLElement& parent,
+                                                        const std::string& file,
+                                                        const std::string& example);
+
 }  // namespace scree::gencase
