@@ -19,3 +19,15 @@ if(TARGET scree_geometry)
     SCREE_SOLVER_EXECUTABLE="$<TARGET_FILE:scree-solver>")
   add_dependencies(cubes_dambreak_case_tests scree-gencase scree-solver)
 endif()
+
+# The DEM validation scenes of scree-validate-dem at their coarsest resolution (its --quick run):
+# each headline within its tolerance. validation/dem is normally added from validation/; added
+# here when that has not happened yet (its guard keeps one definition).
+if(NOT TARGET scree_dem_validation AND EXISTS ${PROJECT_SOURCE_DIR}/validation/dem/CMakeLists.txt)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/validation/dem ${CMAKE_CURRENT_BINARY_DIR}/validation-dem)
+endif()
+if(TARGET scree_dem_validation)
+  scree_add_test(NAME dem_validation_tests LABELS unit
+    SOURCES ${PROJECT_SOURCE_DIR}/validation/dem/dem_validation_tests.cpp
+    LIBRARIES scree_dem_validation TIMEOUT 900)
+endif()
