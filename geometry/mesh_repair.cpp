@@ -384,7 +384,11 @@ RepairResult check_and_repair_mesh(const Mesh& input, const std::string& name,
   std::string open_description;
   fill_small_holes(surface, options, report, open_description);
   surface.collect_garbage();  // index-based property maps below need contiguous indices
-  report.closed = CGAL::is_closed(surface);
+  // A mesh with no face left (each had a repeated vertex or zero area) has no border, so CGAL
+  // calls it closed, but it bounds nothing: orient_to_bound_a_volume then finds no component and
+  // reads the orientation of component 0 (a null std::vector<bool>).
+  const bool no_faces_left = surface.number_of_faces() == 0;
+  report.closed = !no_faces_left && CGAL::is_closed(surface);
   report.manifold = true;  // by construction: the soup was split into a halfedge mesh
 
   if (report.closed) {
@@ -395,7 +399,9 @@ RepairResult check_and_repair_mesh(const Mesh& input, const std::string& name,
     if (report.self_intersecting && options.repair_self_intersections) {
       remove_local_self_intersections(surface, options, report);
     }
-    if (!report.self_intersecting) {
+    // orient_to_bound_a_volume's preconditions: a closed triangle mesh (with at least one
+    // face, above); without self-intersections its components' nesting is well defined.
+    if (!report.self_intersecting && CGAL::is_triangle_mesh(surface)) {
       PMP::orient_to_bound_a_volume(surface);
     }
   }
@@ -411,7 +417,13 @@ RepairResult check_and_repair_mesh(const Mesh& input, const std::string& name,
   report.surface_area = surface_area(result.mesh);
   report.volume = mesh_volume(result.mesh);
 
-  if (!report.closed) {
+  if (no_faces_left) {
+    report.problem =
+        "no triangle of '" + name + "' is left after removing the degenerate ones (all " +
+        std::to_string(report.triangles_before) +
+        " have a repeated vertex or zero area), so it describes no surface; check that it is "
+        "the mesh you meant (its vertex lines may be damaged) and export it again";
+  } else if (!report.closed) {
     report.problem =
         "the surface is open (" + open_description +
         "); it does not bound a volume. Close it in a mesh editor (e.g. MeshLab 'Close Holes', "

@@ -13,6 +13,7 @@
 
 #if defined(SCREE_FUZZ_HAVE_MESH)
 #include "geometry/mesh_import.hpp"
+#include "geometry/mesh_repair.hpp"
 #endif
 
 namespace {
@@ -101,6 +102,27 @@ TEST_CASE("A file assimp takes for PLY must start with the line 'ply'", "[fuzz][
   REQUIRE_THROWS_WITH(scree::geometry::import_mesh(path),
                       Catch::Contains("scree_regression_magic.ply") &&
                           Catch::Contains("must start with a line 'ply'"));
+  fs::remove(path);
+}
+
+TEST_CASE("A mesh left without triangles by the repairs is refused before CGAL orients it",
+          "[fuzz][regression]") {
+  // 161 bytes of damaged OBJ whose two faces each repeat a vertex: the repairs removed both, and
+  // CGAL's orient_to_bound_a_volume, given the empty (hence border-free, "closed") mesh, read the
+  // orientation of a component that does not exist; scree-gencase check died with SIGSEGV.
+  const std::string path =
+      write_mesh_input("mesh", "cgal_orient_null_bit_vector.bin", "scree_regression_empty.obj");
+  const scree::geometry::ImportedMesh imported = scree::geometry::import_mesh(path);
+  const scree::geometry::RepairResult result =
+      scree::geometry::check_and_repair_mesh(imported.mesh, path);
+  CHECK_FALSE(result.report.usable);
+  CHECK_FALSE(result.report.closed);
+  CHECK(result.report.triangles_after == 0);
+  CHECK_THAT(result.report.problem, Catch::Contains("is left after removing the degenerate ones") &&
+                                        Catch::Contains("export it again"));
+  REQUIRE_THROWS_WITH(scree::geometry::repair_mesh(imported.mesh, path),
+                      Catch::Contains("scree_regression_empty.obj") &&
+                          Catch::Contains("is left after removing the degenerate ones"));
   fs::remove(path);
 }
 
