@@ -25,6 +25,7 @@ add_library(scree_gencase_core STATIC
   box_shapes.cpp
   parameter_resolution.cpp
   case_builder.cpp
+  memory_guard.cpp
   case_summary.cpp
   debris_report.cpp)
 target_include_directories(scree_gencase_core PUBLIC ${PROJECT_SOURCE_DIR})

@@ -12,6 +12,7 @@
 
 #include "gencase/box_shapes.hpp"
 #include "gencase/lattice.hpp"
+#include "gencase/memory_guard.hpp"
 #include "gencase/mesh_shapes.hpp"
 #include "gencase/parameter_resolution.hpp"
 #include "solver/physics/particle_kind.hpp"
@@ -184,6 +185,19 @@ GeneratedCase build_case(const CaseDescription& description) {
                                " particles, more than 2^32; use a larger dp");
       }
     }
+  }
+  // The memory the particles will take, known from the same counts: refuse a case too fine for
+  // the machine before allocating it (memory_guard.hpp).
+  {
+    std::uint64_t boundary = 0, body = 0, fluid = 0;
+    for (const IndexedShape& s : boundary_shapes) boundary += s.shape.count();
+    for (const MeshShape& s : boundary_meshes) boundary += s.keys.size();
+    for (const MeshShape& s : body_meshes) body += s.keys.size();
+    for (const IndexedShape& s : fluid_shapes) fluid += s.shape.count();
+    for (const MeshShape& s : fluid_meshes) fluid += s.keys.size();
+    require_memory(estimate_generation_memory(boundary, body, fluid), read_available_memory(),
+                   description.geometry_location, "generating the particles",
+                   coarsen_remedy(p.dp, p.dimensions));
   }
   const DomainCheck domain(p);
   const auto in_boundary_mesh = [&](std::uint64_t key, std::size_t end) {

@@ -19,6 +19,7 @@
 #include "gencase/case_summary.hpp"
 #include "gencase/case_xml_reader.hpp"
 #include "gencase/debris_report.hpp"
+#include "gencase/memory_guard.hpp"
 #include "gencase/xml_attributes.hpp"
 #include "solver/io/case_directory.hpp"
 
@@ -151,6 +152,19 @@ int run_generate(const std::vector<std::string>& arguments) {
     for (const scree::gencase::DebrisReport& debris : generated.statistics.debris)
       for (const std::string& warning : scree::gencase::debris_warnings(debris))
         std::cerr << "scree-gencase: warning: " << warning << "\n";
+#if defined(SCREE_GENCASE_HAVE_POSTPROC)
+    // The preview is built in memory besides the particles: refuse it here, before anything is
+    // written, when the machine cannot hold both.
+    if (preview) {
+      scree::gencase::require_memory(
+          scree::gencase::estimate_preview_memory(generated.data.particles.particle_count),
+          scree::gencase::read_available_memory(), description.geometry_location,
+          "building preview.vtp",
+          "add --no-preview (the particles alone fit), or " +
+              scree::gencase::coarsen_remedy(generated.data.parameters.dp,
+                                             generated.data.parameters.dimensions));
+    }
+#endif
     // Only now, with everything built and checked, is anything written.
     scree::io::write_case_directory(output_directory, generated.data);
     // Debris fields: rock tables, curves, shapes, PNG (stale ones removed).
