@@ -16,11 +16,20 @@ else()
   endif()
 endif()
 
+# muParser evaluates the initial velocity and pressure expressions (initial_fields.hpp).
+if(PkgConfig_FOUND)
+  pkg_check_modules(MUPARSER QUIET IMPORTED_TARGET muparser)
+endif()
+if(NOT TARGET PkgConfig::MUPARSER)
+  message(FATAL_ERROR "gencase needs muParser (Debian: apt-get install libmuparser-dev)")
+endif()
+
 add_library(scree_gencase_core STATIC
   xml_attributes.cpp
   materials_xml.cpp
   debris_xml.cpp
   case_xml_reader.cpp
+  initial_fields.cpp
   lattice.cpp
   box_shapes.cpp
   parameter_resolution.cpp
@@ -29,7 +38,7 @@ add_library(scree_gencase_core STATIC
   case_summary.cpp
   debris_report.cpp)
 target_include_directories(scree_gencase_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(scree_gencase_core PUBLIC scree_io scree_physics PRIVATE ${scree_tinyxml2})
+target_link_libraries(scree_gencase_core PUBLIC scree_io scree_physics PRIVATE ${scree_tinyxml2} PkgConfig::MUPARSER)
 # The shipped materials library (materials/materials.xml of the source tree), used by a case
 # whose <materials> element names no file of its own (gencase/materials_xml.hpp).
 target_compile_definitions(scree_gencase_core PRIVATE

@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "gencase/box_shapes.hpp"
+#include "gencase/initial_fields.hpp"
 #include "gencase/lattice.hpp"
 #include "gencase/memory_guard.hpp"
 #include "gencase/mesh_shapes.hpp"
@@ -532,6 +533,7 @@ GeneratedCase build_case(const CaseDescription& description) {
     densities.set(fluid_start + i, static_cast<float>(hydrostatic_density(p, box.max[2] - z)));
   }
 
+  apply_fluid_initial_fields(description, p, frame);  // <velocity>, <pressure> of fluid boxes
   if (!bodies.bodies.empty()) {
     result.data.bodies = std::move(bodies);
     result.data.materials = description.materials;  // materials.txt: the bodies' and the walls'

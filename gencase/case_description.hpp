@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,6 +18,7 @@
 namespace scree::gencase {
 
 enum class ShapeRole { fluid, boundary, void_region, body };
+struct FluidInitialFields;  // initial_fields.hpp
 const char* shape_role_name(ShapeRole role);
 
 // side="outside": a tank, wall layers outside the box surface; side="inside": a solid obstacle,
@@ -43,6 +45,9 @@ struct BoxDescription {
   bool all_layers = false;  // layers="all": fill the whole box (side="inside" only)
   // Fluid boxes only: initial density from the hydrostatic pressure of the box's own column.
   bool hydrostatic = false;
+  // Fluid boxes only: <velocity> and <pressure> fields (initial_fields.hpp); null: at rest, with
+  // rhop0 or the hydrostatic density.
+  std::shared_ptr<const FluidInitialFields> initial_fields;
 };
 
 // How a body mesh is filled: every lattice point inside (solid), or only the `layers` layers

@@ -7,11 +7,13 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <optional>
 #include <sstream>
 #include <vector>
 
 #include "gencase/debris_xml.hpp"
+#include "gencase/initial_fields.hpp"
 #include "gencase/materials_xml.hpp"
 #include "gencase/xml_attributes.hpp"
 
@@ -145,6 +147,105 @@ int parse_layer_count(const std::string& text, const XmlAttributes& attributes) 
   return layers;
 }
 
+// An expression attribute compiled by muParser; a parse error names the element.
+FieldExpression read_expression(const std::string& text, const std::string& name,
+                                const XmlAttributes& attributes, double reference_density) {
+  try {
+    return FieldExpression(text, reference_density);
+  } catch (const std::invalid_argument& error) {
+    attributes.fail(name + "=\"" + text + "\": " + error.what());
+  }
+}
+
+// <velocity x y z/>: expressions in x, y, z; absent components are 0.
+void read_velocity_field(const XMLElement& element, const CaseDescription& description,
+                         FluidInitialFields& fields) {
+  XmlAttributes attributes(element, description.source_file);
+  const io::CaseParameters& p = description.parameters;
+  fields.velocity_location = attributes.location();
+  for (int axis = 0; axis < 3; ++axis) {
+    const std::string name(1, "xyz"[axis]);
+    const auto text = attributes.take(name);
+    if (!text) continue;
+    if (p.dimensions == 2 && axis == 1) {
+      attributes.fail(
+          "a 2D case lives in the x-z plane and has no y velocity; remove y=\"...\" (the "
+          "vertical component is z)");
+    }
+    fields.velocity[axis] = read_expression(*text, name, attributes, p.reference_density);
+  }
+  attributes.finish();
+  require_no_children(element, description.source_file);
+  if (!fields.has_velocity()) {
+    attributes.fail(
+        "<velocity> gives no component; add x=\"...\" and/or z=\"...\" (expressions in x, "
+        "y, z)");
+  }
+}
+
+// <pressure value="expr"/> or <pressure field="rotating_square_patch" side omega centre_x
+// centre_z/>.
+void read_pressure_field(const XMLElement& element, const CaseDescription& description,
+                         FluidInitialFields& fields) {
+  XmlAttributes attributes(element, description.source_file);
+  const io::CaseParameters& p = description.parameters;
+  fields.pressure_location = attributes.location();
+  const bool has_value = attributes.has("value"), has_field = attributes.has("field");
+  if (has_value == has_field) {
+    attributes.fail(
+        "give exactly one of value=\"expression in x, y, z\" (Pa) or "
+        "field=\"rotating_square_patch\"");
+  }
+  if (has_value) {
+    const std::string text = *attributes.take("value");
+    fields.pressure = read_expression(text, "value", attributes, p.reference_density);
+  } else {
+    attributes.choice("field", {"rotating_square_patch"});
+    if (p.dimensions != 2) {
+      attributes.fail(
+          "field=\"rotating_square_patch\" is a 2D field (x-z plane); use it in a "
+          "dimensions=\"2\" case");
+    }
+    RotatingSquarePatch patch;
+    patch.side = attributes.required_number("side");
+    require(patch.side > 0, attributes, "side (the square's edge L, metres) must be positive");
+    patch.omega = attributes.required_number("omega");
+    patch.centre_x = attributes.required_number("centre_x");
+    patch.centre_z = attributes.required_number("centre_z");
+    fields.patch = patch;
+  }
+  attributes.finish();
+  require_no_children(element, description.source_file);
+}
+
+// The children of a fluid box: at most one <velocity> and one <pressure>; null when none.
+std::shared_ptr<const FluidInitialFields> read_initial_fields(const XMLElement& box,
+                                                              const CaseDescription& description) {
+  const auto children = child_elements(box, description.source_file, "<velocity x=\"...\"/>");
+  if (children.empty()) return nullptr;
+  auto fields = std::make_shared<FluidInitialFields>();
+  std::map<std::string, int> seen;
+  for (const XMLElement* child : children) {
+    const std::string name = to_lower(child->Name());
+    if (name != "velocity" && name != "pressure") {
+      throw GencaseError(location_of(*child, description.source_file),
+                         "unknown element inside a fluid <box>; it holds <velocity x y z/> and "
+                         "<pressure value/> (or <pressure field/>)");
+    }
+    if (seen.count(name)) {
+      throw GencaseError(
+          location_of(*child, description.source_file),
+          "given twice in this box (first at line " + std::to_string(seen[name]) + "); keep one");
+    }
+    seen[name] = child->GetLineNum();
+    if (name == "velocity")
+      read_velocity_field(*child, description, *fields);
+    else
+      read_pressure_field(*child, description, *fields);
+  }
+  return fields;
+}
+
 // <box role min max [side open layers] [hydrostatic]/>
 BoxDescription read_box(const XMLElement& element, const CaseDescription& description) {
   XmlAttributes attributes(element, description.source_file);
@@ -200,7 +301,16 @@ BoxDescription read_box(const XMLElement& element, const CaseDescription& descri
     reject_for_role("hydrostatic", "fluid");
   }
   attributes.finish();
-  require_no_children(element, description.source_file);
+  if (box.role == ShapeRole::fluid) {
+    box.initial_fields = read_initial_fields(element, description);
+    if (box.hydrostatic && box.initial_fields && box.initial_fields->has_pressure()) {
+      throw GencaseError(box.initial_fields->pressure_location,
+                         "a fluid box with hydrostatic=\"true\" takes its pressure from its own "
+                         "column; remove <pressure> or hydrostatic=\"true\"");
+    }
+  } else {
+    require_no_children(element, description.source_file);
+  }
   return box;
 }
 

@@ -13,6 +13,7 @@ scree_add_test(NAME gencase_tests LABELS unit
     body_table_tests.cpp
     rock_command_tests.cpp
     case_preview_tests.cpp
+    initial_field_tests.cpp
     memory_guard_tests.cpp
   LIBRARIES scree_gencase_core)
 target_compile_definitions(gencase_tests PRIVATE
