@@ -77,11 +77,13 @@ if(NOT SCREE_SOLVER_ONLY)
   if(SCREE_WITH_GEOMETRY AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/geometry/CMakeLists.txt)
     add_subdirectory(geometry)
   endif()
-  # postproc before gencase: gencase writes its case preview with postproc's VTK writer when
-  # the scree_postproc_core target exists.
-  if(SCREE_WITH_POSTPROC AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/postproc/CMakeLists.txt)
-    add_subdirectory(postproc)
-  endif()
+endif()
+# postproc before gencase: gencase writes its case preview with postproc's VTK writer when the
+# scree_postproc_core target exists. Without SCREE_WITH_POSTPROC (solver-only trees) only its
+# VTK-free sampling library builds, for scree-measure.
+add_subdirectory(postproc)
+if(NOT SCREE_SOLVER_ONLY)
   add_subdirectory(gencase)
 endif()
+add_subdirectory(validation)
 add_subdirectory(tests)

@@ -1,16 +1,12 @@
-# Validation: end-to-end runs of the shipped cases (scree-gencase then scree-solver) compared
-# with published data. Each test states its tolerance next to the comparison.
-if(TARGET scree-gencase)
-  scree_add_test(NAME dambreak2d_validation LABELS validation
-    SOURCES dambreak2d_validation.cpp validation_support.cpp
-    LIBRARIES scree_io scree_solver_app TIMEOUT 1200)
-  scree_add_test(NAME hydrostatic2d_validation LABELS validation
-    SOURCES hydrostatic2d_validation.cpp validation_support.cpp
-    LIBRARIES scree_io scree_solver_app TIMEOUT 1200)
-  foreach(test_name dambreak2d_validation hydrostatic2d_validation)
-    target_compile_definitions(${test_name} PRIVATE
-      SCREE_GENCASE_EXECUTABLE="$<TARGET_FILE:scree-gencase>"
-      SCREE_SOLVER_EXECUTABLE="$<TARGET_FILE:scree-solver>")
-    add_dependencies(${test_name} scree-gencase scree-solver)
-  endforeach()
+# Validation: the quick subset of `scree validate` (validation/validate.py --quick): every case's
+# coarse resolutions end to end (scree-gencase, scree-solver, scree-measure) against published
+# data, with the tolerances of cases/<name>/validation.json; fails when a case leaves them.
+# dambreak2d_validation.cpp and hydrostatic2d_validation.cpp are the harness tests/gpu compiles
+# into gpu_validation_tests (the same cases with --backend gpu, for GPU machines without python).
+find_package(Python3 COMPONENTS Interpreter)
+if(TARGET scree-gencase AND TARGET scree-measure AND Python3_Interpreter_FOUND)
+  add_test(NAME validation_quick
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/validation/validate.py --quick
+            --build ${PROJECT_BINARY_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/quick)
+  set_tests_properties(validation_quick PROPERTIES LABELS validation TIMEOUT 1800)
 endif()

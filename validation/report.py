@@ -1,0 +1,304 @@
+#!/usr/bin/env python3
+"""Writes docs/validation.md and its charts (docs/validation/*.png) from result folders made by
+validation/validate.py (results/*.json, stability/*.json), CPU and GPU runs together.
+
+  python3 validation/report.py RESULT_FOLDER [RESULT_FOLDER ...] [--docs DIR]
+
+Needs matplotlib (Debian python3-matplotlib). The hand-written reading of the results is
+validation/analysis.md, copied into the report after the tables.
+"""
+import argparse
+import glob
+import itertools
+import json
+import math
+import os
+import sys
+
+SOURCE = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+# Published throughput of DualSPHysics 5.0 (particle-steps per second; DESIGN.md and
+# docs/benchmarks.md): its cost for the same particles and steps is particles x steps / rate.
+DUALSPHYSICS_RATE = {"cpu": 3.1e5, "gpu": 2.15e8}
+
+
+def load(folders):
+    records, maps = [], []
+    for folder in folders:
+        for path in sorted(glob.glob(os.path.join(folder, "results", "*.json"))):
+            with open(path) as record_file:
+                records.append(json.load(record_file))
+        for path in sorted(glob.glob(os.path.join(folder, "stability", "*.json"))):
+            with open(path) as map_file:
+                maps.append(json.load(map_file))
+    # one record per (case, resolution, backend): the last folder given wins
+    unique = {}
+    for record in records:
+        unique[(record["case"], record["resolution"], record["backend"])] = record
+    return list(unique.values()), maps
+
+
+def format_value(value):
+    if value is None:
+        return "-"
+    if isinstance(value, bool):
+        return str(value)
+    if value == 0:
+        return "0"
+    if abs(value) >= 1000 or abs(value) < 1e-3:
+        return f"{value:.3g}"
+    return f"{value:.4g}"
+
+
+def speed_accuracy_chart(case, records, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    figure, axes = plt.subplots(figsize=(6, 4.2))
+    plotted = False
+    for backend, style in (("cpu", "o-"), ("gpu", "s-")):
+        points = sorted((r for r in records if r["backend"] == backend and r.get("error", {}).get("value")
+                         and r.get("wall_seconds")), key=lambda r: r["resolution_index"])
+        if not points:
+            continue
+        x = [r["wall_seconds"] for r in points]
+        y = [r["error"]["value"] for r in points]
+        axes.loglog(x, y, style, label=f"Scree {backend.upper()} ({points[0]['device']})")
+        for record, xi, yi in zip(points, x, y):
+            axes.annotate(record["resolution"], (xi, yi), textcoords="offset points", xytext=(5, 4), fontsize=8)
+        plotted = True
+        dual = [r for r in points if r.get("particles") and r.get("steps") and r.get("kind") != "dem"]
+        for record in dual:
+            cost = record["particles"] * record["steps"] / DUALSPHYSICS_RATE[backend]
+            axes.axvline(cost, color="grey", linestyle=":", linewidth=0.8)
+        if dual:
+            axes.plot([], [], color="grey", linestyle=":", label=f"DualSPHysics {backend.upper()} cost, same run "
+                                                                 f"(published rate; its error not known)")
+    tolerance = next((m["tolerance"] for r in records for m in r.get("metrics", [])
+                      if m["name"] == r["error"]["name"]), None)
+    if tolerance:
+        axes.axhline(tolerance, color="red", linestyle="--", linewidth=0.8, label="tolerance")
+    if not plotted:
+        plt.close(figure)
+        return False
+    axes.set_xlabel("wall time (s)")
+    axes.set_ylabel(records[0]["error"]["name"])
+    axes.set_title(case, fontsize=10)
+    axes.grid(True, which="both", alpha=0.3)
+    axes.legend(fontsize=7)
+    figure.tight_layout()
+    figure.savefig(path, dpi=110)
+    plt.close(figure)
+    return True
+
+
+def series_chart(case, records, path):
+    """The measured quantity against the reference where the series carries both."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    chosen = [r for r in records if r.get("series")]
+    if not chosen:
+        return False
+    name = next(iter(chosen[0]["series"]))
+    columns = chosen[0]["series"][name]["columns"]
+    figure, axes = plt.subplots(figsize=(6, 4.2))
+    if case == "dambreak2d":
+        reference_drawn = False
+        for record in sorted(chosen, key=lambda r: (r["backend"], r["resolution_index"])):
+            rows = record["series"]["front"]["rows"]
+            if not reference_drawn:
+                axes.plot([row[0] for row in rows], [row[1] for row in rows], "k^", label="Martin & Moyce (1952)")
+                reference_drawn = True
+            axes.plot([row[0] for row in rows], [row[2] for row in rows], "-",
+                      label=f"{record['backend'].upper()} {record['resolution']}")
+        axes.set_xlabel("T = t sqrt(2g/a)")
+        axes.set_ylabel("Z = x_front / a")
+    elif case == "hydrostatic2d":
+        for record in sorted(chosen, key=lambda r: (r["backend"], r["resolution_index"])):
+            rows = record["series"]["tank"]["rows"]
+            axes.semilogy([row[0] for row in rows], [max(row[2], 1e-6) for row in rows],
+                          label=f"pressure error {record['backend'].upper()} {record['resolution']}")
+        axes.axhline(0.02, color="red", linestyle="--", linewidth=0.8, label="tolerance")
+        axes.set_xlabel("t (s)")
+        axes.set_ylabel("interior pressure error / (rho g H)")
+    elif len(columns) >= 2:
+        for record in sorted(chosen, key=lambda r: (r["backend"], r["resolution_index"])):
+            rows = record["series"][name]["rows"]
+            for column in range(1, min(len(columns), 4)):
+                axes.plot([row[0] for row in rows], [row[column] for row in rows],
+                          label=f"{columns[column]} {record['backend'].upper()} {record['resolution']}")
+        axes.set_xlabel(columns[0])
+    else:
+        plt.close(figure)
+        return False
+    axes.set_title(case, fontsize=10)
+    axes.grid(True, alpha=0.3)
+    axes.legend(fontsize=7)
+    figure.tight_layout()
+    figure.savefig(path, dpi=110)
+    plt.close(figure)
+    return True
+
+
+def stability_chart(document, path):
+    """A grid: columns the first axis, rows every combination of the others; green stable, red
+    failed with the reason's first letters."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    axes_names = document["axes"]
+    runs = document["runs"]
+    column_values = sorted({run[axes_names[0]] for run in runs}, key=lambda v: (isinstance(v, str), v))
+    row_axes = axes_names[1:]
+    row_values = []
+    for run in runs:
+        key = tuple(run[a] for a in row_axes)
+        if key not in row_values:
+            row_values.append(key)
+    figure, axes = plt.subplots(figsize=(1.0 + 0.75 * len(column_values), 0.9 + 0.42 * len(row_values)))
+    for row_index, row_key in enumerate(row_values):
+        for column_index, column_value in enumerate(column_values):
+            run = next((r for r in runs if r[axes_names[0]] == column_value
+                        and tuple(r[a] for a in row_axes) == row_key), None)
+            if run is None:
+                continue
+            colour = "#5cb85c" if run["stable"] else "#d9534f"
+            axes.add_patch(plt.Rectangle((column_index, row_index), 1, 1, facecolor=colour, edgecolor="white"))
+            label = "ok" if run["stable"] else "".join(word[0] for word in run["reason"].split()[:2]).upper()
+            axes.text(column_index + 0.5, row_index + 0.5, label, ha="center", va="center", fontsize=7)
+    axes.set_xlim(0, len(column_values))
+    axes.set_ylim(0, len(row_values))
+    axes.set_xticks([i + 0.5 for i in range(len(column_values))])
+    axes.set_xticklabels([str(v) for v in column_values], fontsize=8)
+    axes.set_yticks([i + 0.5 for i in range(len(row_values))])
+    axes.set_yticklabels([" / ".join(str(v) for v in key) for key in row_values], fontsize=7)
+    axes.set_xlabel(axes_names[0])
+    axes.set_title(document["title"], fontsize=9)
+    axes.invert_yaxis()
+    figure.tight_layout()
+    figure.savefig(path, dpi=110)
+    plt.close(figure)
+
+
+def first_failures(document):
+    """For each combination of the other axes, the smallest first-axis value that fails."""
+    axes_names = document["axes"]
+    lines = []
+    groups = {}
+    for run in document["runs"]:
+        groups.setdefault(tuple(run[a] for a in axes_names[1:]), []).append(run)
+    for key, runs in groups.items():
+        failed = sorted((r for r in runs if not r["stable"]), key=lambda r: r[axes_names[0]])
+        name = " / ".join(str(v) for v in key)
+        if failed:
+            lines.append(f"| {name} | {failed[0][axes_names[0]]} | {failed[0]['reason']} |")
+        else:
+            lines.append(f"| {name} | none | |")
+    return lines
+
+
+def write_report(folders, docs):
+    records, maps = load(folders)
+    chart_dir = os.path.join(docs, "validation")
+    os.makedirs(chart_dir, exist_ok=True)
+    out = ["# Validation", "",
+           "Generated by `validation/report.py` from the runs of `scripts/scree validate` (validation/README.md);",
+           "do not edit by hand. `scripts/scree validate --quick` is the CI subset (fails when a case leaves its",
+           "tolerance); `scripts/scree validate --stability` adds the stability maps; `--gpu` runs the solver on",
+           "the GPU. Each case states its reference and tolerances in `cases/<name>/validation.json`.", ""]
+    cases = []
+    for record in sorted(records, key=lambda r: (r["case"], r["backend"], r["resolution_index"])):
+        if record["case"] not in cases:
+            cases.append(record["case"])
+    out += ["## Summary", "", "| case | backend | resolution | particles | wall s | headline error | pass |",
+            "|---|---|---|---:|---:|---:|---|"]
+    for case in cases:
+        for record in sorted((r for r in records if r["case"] == case),
+                             key=lambda r: (r["backend"], r["resolution_index"])):
+            headline = record.get("error", {})
+            out.append(f"| {case} | {record['backend']} | {record['resolution']} | {record.get('particles') or '-'} | "
+                       f"{format_value(record.get('wall_seconds'))} | {headline.get('name', '')} = "
+                       f"{format_value(headline.get('value'))} | {'pass' if record['pass'] else '**fail**'} |")
+    out.append("")
+    for case in cases:
+        case_records = sorted((r for r in records if r["case"] == case),
+                              key=lambda r: (r["backend"], r["resolution_index"]))
+        first = case_records[0]
+        out += [f"## {first['title']}", "", f"Reference: {first.get('reference', '')}.", ""]
+        devices = sorted({f"{r['backend'].upper()}: {r['device']} ({r.get('date', '')})" for r in case_records})
+        out += ["Measured on " + "; ".join(devices) + ".", ""]
+        metric_names = [m["name"] for m in first.get("metrics", [])]
+        if metric_names:
+            out.append("| metric | tolerance | " + " | ".join(f"{r['backend']} {r['resolution']}" for r in case_records) + " |")
+            out.append("|---|---|" + "---:|" * len(case_records))
+            for name in metric_names:
+                metric = next(m for m in first["metrics"] if m["name"] == name)
+                cells = []
+                for record in case_records:
+                    found = next((m for m in record.get("metrics", []) if m["name"] == name), None)
+                    if found is None:
+                        cells.append("-")
+                    else:
+                        mark = "" if found["pass"] else (" (over)" if found["informative"] else " **fail**")
+                        cells.append(format_value(found["value"]) + mark)
+                informative = " (reported)" if metric.get("informative") else ""
+                out.append(f"| {name}{informative} | {metric['comparison']} {format_value(metric['tolerance'])} "
+                           f"{metric.get('unit', '')} | " + " | ".join(cells) + " |")
+            out.append("")
+            for name in metric_names:
+                metric = next(m for m in first["metrics"] if m["name"] == name)
+                out.append(f"* `{name}`: {metric['description']}")
+            out.append("")
+        extra = [r for r in case_records if r.get("problem")]
+        for record in extra:
+            out.append(f"* {record['backend']} {record['resolution']}: {record['problem']}")
+        if extra:
+            out.append("")
+        cost = ", ".join(f"{r['backend']} {r['resolution']}: {r.get('particles') or '-'} particles, "
+                         f"{r.get('steps') or '-'} steps, {format_value(r.get('wall_seconds'))} s"
+                         for r in case_records)
+        out += [f"Cost: {cost}.", ""]
+        chart = os.path.join(chart_dir, f"{case}_speed_accuracy.png")
+        if speed_accuracy_chart(case, case_records, chart):
+            out += [f"![{case}: error against wall time](validation/{os.path.basename(chart)})", ""]
+        chart = os.path.join(chart_dir, f"{case}_series.png")
+        if series_chart(case, case_records, chart):
+            out += [f"![{case}: measured against the reference](validation/{os.path.basename(chart)})", ""]
+    if maps:
+        out += ["## Stability maps", "",
+                "Each cell is one run: ok = stable, else the first letters of the reason (validation/stability.py",
+                "and the DEM scenes of scree-validate-dem define the criteria).", ""]
+        for document in maps:
+            chart = os.path.join(chart_dir, f"stability_{document['map']}.png")
+            stability_chart(document, chart)
+            stable = sum(1 for r in document["runs"] if r["stable"])
+            out += [f"### {document['title']}", "",
+                    f"{stable} of {len(document['runs'])} runs stable ({document.get('backend', 'cpu')}, "
+                    f"{document.get('device', '')}, {document.get('date', '')}).", "",
+                    f"![stability {document['map']}](validation/{os.path.basename(chart)})", "",
+                    f"First failure along {document['axes'][0]}:", "",
+                    f"| {' / '.join(document['axes'][1:])} | first failing {document['axes'][0]} | reason |",
+                    "|---|---|---|"] + first_failures(document) + [""]
+    analysis = os.path.join(SOURCE, "validation", "analysis.md")
+    if os.path.isfile(analysis):
+        with open(analysis) as text:
+            out += [text.read().rstrip(), ""]
+    path = os.path.join(docs, "validation.md")
+    with open(path + ".tmp", "w") as report:
+        report.write("\n".join(out) + "\n")
+    os.replace(path + ".tmp", path)
+    print(f"report: {path} ({len(records)} runs, {len(maps)} stability maps)")
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("folders", nargs="+")
+    parser.add_argument("--docs", default=os.path.join(SOURCE, "docs"))
+    options = parser.parse_args()
+    write_report(options.folders, options.docs)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
