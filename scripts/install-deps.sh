@@ -8,7 +8,7 @@ packages=(
   catch2 libtinyxml2-dev libmuparser-dev zlib1g-dev libeigen3-dev
   libassimp-dev libcgal-dev libgmp-dev libmpfr-dev
   libopenvdb-dev libboost-iostreams-dev libtbb-dev libblosc-dev
-  libvtk9-dev gnuplot-nox
+  libvtk9-dev gnuplot-nox python3-matplotlib python3-numpy
 )
 
 missing=()
