@@ -70,6 +70,14 @@ int run_bodies_command(const std::vector<std::string>& arguments) {
   }
   const std::string output_directory = line.positional()[0];
   const std::string poses_path = body_poses_path(output_directory);
+  if (!std::filesystem::exists(poses_path) &&
+      !std::filesystem::is_directory(std::filesystem::path(output_directory) / "frames")) {
+    throw std::runtime_error(poses_path + " does not exist and '" + output_directory +
+                             "' has no frames/ either: it is not the output folder of a solver "
+                             "run; run the solver first (scree-solver CASE_DIR " +
+                             output_directory +
+                             "), or give the output folder of the run you meant");
+  }
   if (!std::filesystem::exists(poses_path)) {
     throw std::runtime_error(poses_path +
                              " does not exist: the run has no rigid bodies, or the solver that "

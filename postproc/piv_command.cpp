@@ -31,6 +31,16 @@ std::string indexed_name(const std::string& base, std::uint64_t index, const cha
   return base + "_" + digits + extension;
 }
 
+// A run folder whose frames/ holds no frame: an empty result (a .pvd, a CSV without rows) would
+// pass for a finished one.
+void require_frames(const FrameSeries& series, const std::string& output_directory) {
+  if (!series.frames.empty()) return;
+  throw std::runtime_error("'" + (std::filesystem::path(output_directory) / "frames").string() +
+                           "' holds no frame file (frame_NNNNNN.bin): run the solver first "
+                           "(scree-solver CASE_DIR " +
+                           output_directory + "), or give the output folder of the run you meant");
+}
+
 }  // namespace
 
 int run_piv_command(const std::vector<std::string>& arguments) {
@@ -78,6 +88,9 @@ int run_piv_command(const std::vector<std::string>& arguments) {
   const double every = line.number("--every", 1.0);
   if (every < 1.0 || every != std::floor(every))
     throw std::invalid_argument("--every: give a whole number >= 1");
+  // The frames first: a wrong folder is refused before the case is looked for or DIR is made.
+  const FrameSeries series = list_frames(output_directory);
+  require_frames(series, output_directory);
   const std::string case_directory = find_case_directory(output_directory, line.text("--case", ""));
   const io::CaseParameters parameters =
       io::read_case_parameters(io::case_parameters_path(case_directory));
@@ -93,7 +106,6 @@ int run_piv_command(const std::vector<std::string>& arguments) {
         "--interframe-time: give the PIV inter-frame time in seconds (> 0)");
 
   // Every frame's own field first (the averages need the frames after each one).
-  const FrameSeries series = list_frames(output_directory);
   std::vector<FrameEntry> entries;
   std::vector<PivField> fields;
   int skipped = 0;

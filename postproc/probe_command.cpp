@@ -17,6 +17,16 @@ namespace scree::postproc {
 
 namespace {
 
+// A run folder whose frames/ holds no frame: an empty result (a .pvd, a CSV without rows) would
+// pass for a finished one.
+void require_frames(const FrameSeries& series, const std::string& output_directory) {
+  if (!series.frames.empty()) return;
+  throw std::runtime_error("'" + (std::filesystem::path(output_directory) / "frames").string() +
+                           "' holds no frame file (frame_NNNNNN.bin): run the solver first "
+                           "(scree-solver CASE_DIR " +
+                           output_directory + "), or give the output folder of the run you meant");
+}
+
 // The error table (records that exist) and the plot, shared by probe and probe-compare.
 void compare_and_plot(const CommandLine& line, const ProbeSeries& series,
                       const ProbeDefinitions& definitions, const std::string& csv_path) {
@@ -72,6 +82,7 @@ int run_probe_command(const std::vector<std::string>& arguments) {
   const std::string output_directory = line.positional()[0];
   const std::string csv_path = line.values("--out").front();
   const ProbeDefinitions definitions = read_probe_definitions(line.positional()[1]);
+  require_frames(list_frames(output_directory), output_directory);
   const std::string case_directory = find_case_directory(output_directory, line.text("--case", ""));
   const io::CaseParameters parameters =
       io::read_case_parameters(io::case_parameters_path(case_directory));

@@ -1,12 +1,28 @@
 // `scree-postproc vtk`: the command line of convert_frames_to_vtk.
+#include <filesystem>
 #include <iostream>
 #include <stdexcept>
 
 #include "postproc/command_line.hpp"
+#include "postproc/frame_series.hpp"
 #include "postproc/subcommands.hpp"
 #include "postproc/vtk_conversion.hpp"
 
 namespace scree::postproc {
+
+namespace {
+
+// A run folder whose frames/ holds no frame: an empty result (a .pvd, a CSV without rows) would
+// pass for a finished one.
+void require_frames(const FrameSeries& series, const std::string& output_directory) {
+  if (!series.frames.empty()) return;
+  throw std::runtime_error("'" + (std::filesystem::path(output_directory) / "frames").string() +
+                           "' holds no frame file (frame_NNNNNN.bin): run the solver first "
+                           "(scree-solver CASE_DIR " +
+                           output_directory + "), or give the output folder of the run you meant");
+}
+
+}  // namespace
 
 int run_vtk_command(const std::vector<std::string>& arguments) {
   const CommandLine line(arguments, {{"--out", 1},
@@ -36,6 +52,7 @@ int run_vtk_command(const std::vector<std::string>& arguments) {
   }
   VtkConversionOptions options;
   options.output_directory = line.positional()[0];
+  require_frames(list_frames(options.output_directory), options.output_directory);
   options.destination = line.text("--out", "");
   if (line.has("--types"))
     options.filter.keep_type = parse_particle_types(line.text("--types", ""));

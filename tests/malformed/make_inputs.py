@@ -114,3 +114,7 @@ run_copy("all_frames_corrupt", edit_all=flip_byte(200))
 run_copy("no_frames", drop_frames=True)
 run_copy("last_frame_truncated", edit_last=lambda d: d[:300])
 run_copy("last_frame_zero_bytes", edit_last=lambda d: b"")
+
+# A probe file for the `scree-postproc probe` rows.
+write("probes/one_point.txt",
+      "# one pressure point inside the good tiny case (for the postproc rows)\npoint P1 0.01 0 0.01\n")
