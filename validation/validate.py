@@ -106,20 +106,28 @@ def run_logged(command, log_path, timeout=None):
         return subprocess.run(command, stdout=log_file, stderr=subprocess.STDOUT, timeout=timeout).returncode
 
 
-def run_resolution(spec, resolution, index, options, tools, context):
+def run_resolution(spec, resolution, index, options, tools, context, variant=None):
     label = resolution["label"]
     safe = label.replace("/", "_").replace(" ", "")
-    run_dir = os.path.join(options.work, "runs", f"{spec['name']}__{safe}__{options.backend}")
+    variant_key = variant["key"] if variant else ""
+    run_dir = os.path.join(options.work, "runs",
+                           f"{spec['name']}{'_' + variant_key if variant_key else ''}__{safe}__{options.backend}")
     shutil.rmtree(run_dir, ignore_errors=True)
     os.makedirs(run_dir)
     case_dir, out_dir = os.path.join(run_dir, "case"), os.path.join(run_dir, "out")
     record = {"case": spec["name"], "title": spec["title"], "backend": options.backend,
               "device": context["device"], "resolution": label, "resolution_index": index,
               "dp": resolution["dp"], "reference": spec.get("reference", ""),
-              "date": time.strftime("%Y-%m-%d"), "quick": options.quick}
-    gencase = [tools["gencase"], os.path.join(SOURCE, spec["case"]), case_dir, "--dp", repr(resolution["dp"]),
+              "date": time.strftime("%Y-%m-%d"), "quick": options.quick,
+              "variant": variant["label"] if variant else "", "variant_key": variant_key}
+    case_xml = variant["case"] if variant else spec["case"]
+    gencase = [tools["gencase"], os.path.join(SOURCE, case_xml), case_dir, "--dp", repr(resolution["dp"]),
                "--quiet"]
-    if run_logged(gencase, os.path.join(run_dir, "gencase.log")) != 0:
+    prebuilt_name = f"{spec['name']}{'_' + variant_key if variant_key else ''}__{safe}"
+    prebuilt = os.path.join(options.prebuilt, prebuilt_name) if options.prebuilt else ""
+    if prebuilt and os.path.isdir(prebuilt):
+        shutil.copytree(prebuilt, case_dir)  # made by --prepare-cases where gencase has the mesh libraries
+    elif run_logged(gencase, os.path.join(run_dir, "gencase.log")) != 0:
         record.update(status="gencase failed", metrics=[])
         return finish(record, False, f"gencase failed, see {run_dir}/gencase.log")
     overrides = dict(spec.get("parameters", {}))
@@ -201,10 +209,25 @@ def self_convergence(spec, records):
     finest["error"]["value"] = None  # the reference itself: no error to chart
 
 
+def compare_with(spec, record, base):
+    """A variant without measured data: its trajectory against the base model's at the same
+    resolution (what modelling it otherwise changed)."""
+    if base is None or not record.get("series") or not base.get("series"):
+        return
+    reference = {(row[0], row[1]): row[2:] for row in base["series"]["trajectories"]["rows"]}
+    span = max((v for k, v in base["values"].items() if k.startswith("displacement_")), default=0.0)
+    worst = max((math.dist(row[2:], reference[(row[0], row[1])]) for row in record["series"]["trajectories"]["rows"]
+                 if (row[0], row[1]) in reference), default=0.0)
+    record["values"]["trajectory_difference_to_finest"] = worst / span if span > 0 else worst
+    record["values"]["difference_to_base_model"] = record["values"]["trajectory_difference_to_finest"]
+    finish_metrics(spec, record)
+
+
 def write_record(options, record):
     os.makedirs(os.path.join(options.work, "results"), exist_ok=True)
     safe = record["resolution"].replace("/", "_").replace(" ", "")
-    path = os.path.join(options.work, "results", f"{record['case']}__{safe}__{record['backend']}.json")
+    variant = "_" + record["variant_key"] if record.get("variant_key") else ""
+    path = os.path.join(options.work, "results", f"{record['case']}{variant}__{safe}__{record['backend']}.json")
     temporary = path + ".tmp"
     with open(temporary, "w") as out:
         json.dump(record, out, indent=1)
@@ -231,6 +254,23 @@ def load_specs(selected):
     return specs
 
 
+def prepare_cases(options, tools, selected):
+    for spec in load_specs(selected):
+        models = [("", spec["case"], [r["label"] for r in spec["resolutions"]])]
+        models += [("_" + v["key"], v["case"], v["resolutions"]) for v in spec.get("variants", [])]
+        for suffix, case_xml, labels in models:
+            for resolution in spec["resolutions"]:
+                if resolution["label"] not in labels:
+                    continue
+                safe = resolution["label"].replace("/", "_").replace(" ", "")
+                target = os.path.join(options.prepare_cases, f"{spec['name']}{suffix}__{safe}")
+                shutil.rmtree(target, ignore_errors=True)
+                subprocess.run([tools["gencase"], os.path.join(SOURCE, case_xml), target, "--dp",
+                                repr(resolution["dp"]), "--quiet"], check=True)
+                log(f"prepared {target}")
+    return 0
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="the CI subset (coarse resolutions, short runs)")
@@ -247,6 +287,11 @@ def main():
     parser.add_argument("--report", action="store_true",
                         help="write docs/validation.md from WORK and --extra-results afterwards")
     parser.add_argument("--extra-results", default="", help="more result folders for the report (GPU runs)")
+    parser.add_argument("--prebuilt", default="", help="folder of case folders made by --prepare-cases")
+    parser.add_argument("--prepare-cases", default="",
+                        help="only build the case folders of the selected cases into this folder (to carry "
+                             "to a machine whose scree-gencase lacks the mesh libraries), then stop")
+    parser.add_argument("--no-variants", action="store_true", help="skip the model variants (solid/shell, 2D/3D)")
     parser.add_argument("--keep-frames", action="store_true", help="keep the frames of every run")
     options = parser.parse_args()
     options.backend = "gpu" if options.gpu else "cpu"
@@ -258,6 +303,8 @@ def main():
     context = {"source": SOURCE, "shared": os.path.abspath(options.shared),
                "device": device_description(options.backend)}
     os.makedirs(options.work, exist_ok=True)
+    if options.prepare_cases:
+        return prepare_cases(options, tools, [n for n in options.cases.split(",") if n])
     selected = [name for name in options.cases.split(",") if name]
     all_passed = True
     started = time.time()
@@ -294,6 +341,19 @@ def main():
                     write_record(options, record)
                     print_record(record)
             all_passed &= all(record["pass"] for record in records)
+            if options.quick or options.no_variants:
+                continue
+            for variant in spec.get("variants", []):  # the same scene modelled otherwise
+                log(f"{spec['name']}: variant {variant['label']}")
+                for index, resolution in enumerate(resolutions):
+                    if resolution["label"] not in variant["resolutions"]:
+                        continue
+                    record = run_resolution(spec, resolution, index, options, tools, context, variant)
+                    if spec.get("error_mode") == "self_convergence":
+                        finest = next((r for r in records if r["resolution"] == resolution["label"]), None)
+                        compare_with(spec, record, finest)
+                    write_record(options, record)
+                    print_record(record)
 
         if tools["dem"] and not options.no_dem and (not selected or "dem" in selected):
             log("dem: DEM scenes (scree-validate-dem)")

@@ -12,7 +12,7 @@ build=${1:-build-gpu}
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSCREE_SOLVER_ONLY=ON \
   "-DSCREE_TEST_DIRECTORIES=solver;gpu" > /tmp/scree-gpu-configure.log
 cmake --build "$build" --target scree-solver gpu_parity_tests gpu_memory_tests \
-  gpu_body_parity_tests gpu_validation_tests -j2
+  gpu_body_parity_tests gpu_validation_tests scree-measure -j2
 cmake -S . -B "$build-gencase" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSCREE_WITH_CUDA=OFF \
   -DSCREE_WITH_GEOMETRY=OFF -DSCREE_WITH_POSTPROC=OFF -DSCREE_TEST_DIRECTORIES=solver \
   > /tmp/scree-gpu-gencase-configure.log
@@ -23,5 +23,19 @@ for library in libtinyxml2.so.9 libgomp.so.1 libz.so.1; do
   cp -L "$(ldd "$build/tools/scree-gencase" "$build/solver/scree-solver" |
     awk -v name="$library" '$1 == name { print $3; exit }')" "$build/tools/lib/"
 done
+# The SPHERIC test 2 records for `validate.py --shared $build/shared` (they stay in ../shared; the
+# copy travels in the ignored build folder only).
+records=../shared/reference/dambreak3d_spheric2
+if [ -d "$records" ]; then
+  mkdir -p "$build/shared/reference/dambreak3d_spheric2"
+  cp "$records"/*.dat "$build/shared/reference/dambreak3d_spheric2/"
+fi
+# Cases with meshes need a gencase with the geometry libraries: build their case folders here
+# (SCREE_GEOMETRY_BUILD: a full build folder, default build/) for `validate.py --prebuilt`.
+geometry_build=${SCREE_GEOMETRY_BUILD:-build}
+if [ -x "$geometry_build/gencase/scree-gencase" ]; then
+  python3 validation/validate.py --build "$geometry_build" --prepare-cases "$build/prebuilt" \
+    --cases cubes_dambreak --work /tmp/scree-prepare-cases > /dev/null
+fi
 du -sh "$build"
 echo "carry '$build' and run: bench/gpu/run.sh $build"

@@ -3,6 +3,9 @@
 # data, with the tolerances of cases/<name>/validation.json; fails when a case leaves them.
 # dambreak2d_validation.cpp and hydrostatic2d_validation.cpp are the harness tests/gpu compiles
 # into gpu_validation_tests (the same cases with --backend gpu, for GPU machines without python).
+if(TARGET scree_validation)
+  scree_add_test(NAME measure_tests LABELS unit SOURCES measure_tests.cpp LIBRARIES scree_validation)
+endif()
 find_package(Python3 COMPONENTS Interpreter)
 if(TARGET scree-gencase AND TARGET scree-measure AND Python3_Interpreter_FOUND)
   add_test(NAME validation_quick
