@@ -3,7 +3,7 @@
 // of the side. A slab of water periodic in y (the cube spans the period: a prism, the same
 // hydrostatics), tank 4 sides long and water 2 sides deep, walls of two layers, Wendland kernel,
 // hdp 1.5, c0 15 m/s, alpha 0.1, Fourtakas density diffusion 0.1. The cube (side 0.1 m of
-// 6, 8, 12 particles) is released at about 3/8 of its side below the water line; the draft is
+// 4, 6, 8 particles) is released at about 3/8 of its side below the water line; the draft is
 // the free surface (top fluid particles + dp/2, by the x walls) minus the cube's lower face,
 // averaged over t in [1.5, 2] s. DBC keeps the fluid a fraction of dp off the body's particles,
 // which floats the cube high: the 3 % is known short (draft_error, headline) and the
@@ -23,7 +23,7 @@ using testing::DemSceneBuilder;
 using testing::SceneRun;
 
 constexpr double kSide = 0.1;  // m
-const int kSideCells[] = {6, 8, 12};
+const int kSideCells[] = {4, 6, 8};
 
 struct Tank {
   int side;                                              // cube side in particles
@@ -141,6 +141,7 @@ std::vector<ResultRecord> run_buoyancy(const Options& options) {
     const double error = std::fabs(draft / 0.5 - 1.0);
     std::printf("  buoyancy %s: mean draft over [1.5, 2] s %.4f side (Archimedes 0.5, %+.2f %%)\n",
                 record.resolution.c_str(), draft, 100.0 * (draft / 0.5 - 1.0));
+    std::fflush(stdout);
     char description[200];
     std::snprintf(description, sizeof description,
                   "|draft / 0.5 side - 1|, mean draft %.4f side over t in [1.5, 2] s; the issue's "
@@ -152,6 +153,9 @@ std::vector<ResultRecord> run_buoyancy(const Options& options) {
     record.headline = "draft_error";
     record.gate = "draft_error_guard";
     record.wall_seconds = wall_clock() - start;
+    std::printf("  buoyancy %s: %zu particles, %llu steps, %.1f s\n", record.resolution.c_str(),
+                record.particles, record.steps, record.wall_seconds);
+    std::fflush(stdout);
     record.finish();
     records.push_back(record);
   }

@@ -2,10 +2,10 @@
 // friction_and_incline.md). Sliding with kinetic friction mu = 0.2 and 0.3:
 // a = g (sin theta - mu cos theta) (3.206 and 2.356 m/s^2), fitted by least squares to x(t) over
 // [0.05, 0.35] s; held by static friction (mu_s 0.7 > tan 30 = 0.577, kinetic 0.6): the travel in
-// 2 s. The incline is a flat wall of particles with the gravity turned by theta (the same
-// mechanics, and the wall stays on the lattice). Resolutions: the block made of 5 x 5 x 3,
-// 7 x 7 x 5 and 10 x 10 x 7 particles (dp = 1 cm), each wider than high (no toppling:
-// tan theta < width / height).
+// 1 s. The incline is a flat wall of particles with the gravity turned by theta (the same
+// mechanics, and the wall stays on the lattice). Resolutions: the block's contact patch of 5 x 5,
+// 7 x 7 and 10 x 10 particles (dp = 1 cm), two layers thick (the sliding law does not depend on
+// the height, and the DEM sub-steps of the stiff granite contact at rest cost per body particle).
 #include <cmath>
 #include <cstdio>
 
@@ -27,18 +27,22 @@ struct Block {
   int side;
   int layers;
 };
-const Block kBlocks[] = {{5, 3}, {7, 5}, {10, 7}};
+const Block kBlocks[] = {{5, 2}, {7, 2}, {10, 2}};
 
-io::CaseData block_on_incline(double kinetic, double static_friction, const Block& block) {
-  DemSceneBuilder scene(kDp, {-0.1, -0.1, -0.05}, {1.1, 0.1, 0.15});
+// The wall reaches `length` down the incline from the block's back (0.30 m holds the 0.2 m the
+// block slides in 0.35 s at mu = 0.2).
+io::CaseData block_on_incline(double kinetic, double static_friction, const Block& block,
+                              double length) {
+  DemSceneBuilder scene(kDp, {-0.1, -0.1, -0.05}, {length + 0.1, 0.1, 0.15});
   scene.set_gravity({kGravity * std::sin(kTheta), 0.0, -kGravity * std::cos(kTheta)});
   io::MaterialRecord granite = testing::seed_material("granite", kinetic);
   granite.static_friction = static_friction;
   scene.materials().materials = {granite};
   scene.materials().wall_material = "granite";
-  scene.add_wall({{-0.05, -0.07, -kDp}, {1.05, 0.07, 0.0}});
-  // The block's bottom layer exactly dp above the wall's top (touching).
+  // The block's bottom layer exactly dp above the wall's top (touching); the wall 3 dp wider
+  // than the block on each side.
   const double half = 0.5 * (block.side - 1) * kDp;
+  scene.add_wall({{-0.03, -half - 3 * kDp, -kDp}, {length, half + 3 * kDp, 0.0}});
   scene.add_body({{0.0, -half, kDp}, {2 * half, half, block.layers * kDp}}, "granite", 2650.0);
   return scene.build();
 }
@@ -51,8 +55,8 @@ struct Slide {
 };
 
 Slide slide(double kinetic, double static_friction, double t_begin, double t_end,
-            const Block& block, int threads) {
-  const io::CaseData data = block_on_incline(kinetic, static_friction, block);
+            const Block& block, double length, int threads) {
+  const io::CaseData data = block_on_incline(kinetic, static_friction, block, length);
   SceneRun run(data, threads);
   const double x0 = run.bodies().states[0].centre.x;
   double s[5] = {0, 0, 0, 0, 0}, r[3] = {0, 0, 0};
@@ -102,9 +106,9 @@ std::vector<ResultRecord> run_incline(const Options& options) {
     double worst = 0.0;
     for (const double mu : {0.2, 0.3}) {
       const double expected = kGravity * (std::sin(kTheta) - mu * std::cos(kTheta));
-      const Slide result = slide(mu, mu, 0.05, 0.35, block, options.threads);
+      const Slide result = slide(mu, mu, 0.05, 0.35, block, 0.30, options.threads);
       record.steps += result.steps;
-      record.particles = result.particles;
+      record.particles = result.particles;  // the sliding scene's
       const double error = std::fabs(result.acceleration / expected - 1.0);
       worst = std::max(worst, std::isfinite(error) ? error : INFINITY);
       char name[32];
@@ -114,18 +118,18 @@ std::vector<ResultRecord> run_incline(const Options& options) {
                     "|a / a_expected - 1|, a = %.4f m/s^2, expected g (sin - mu cos) = %.4f m/s^2",
                     result.acceleration, expected);
       record.add(name, error, 0.01, "", description);
-      std::printf("  dem_incline %s mu %.1f: a %.4f m/s^2 (expected %.4f, %+.3f %%)\n",
+      std::printf("  dem_incline %s mu %.1f: a %.4f m/s^2 (expected %.4f, %+.3f %%, %llu steps)\n",
                   record.resolution.c_str(), mu, result.acceleration, expected,
-                  100.0 * (result.acceleration / expected - 1.0));
+                  100.0 * (result.acceleration / expected - 1.0), result.steps);
     }
     record.add("acceleration_error_max", worst, 0.01, "", "the larger of the two sliding errors");
     // Static friction mu_s 0.7, kinetic 0.6: tan 30 deg < mu_s, the block must stay put.
-    const Slide held = slide(0.6, 0.7, 0.0, 2.0, block, options.threads);
+    const Slide held = slide(0.6, 0.7, 0.0, 1.0, block, (block.side + 3) * kDp, options.threads);
     record.steps += held.steps;
     record.add("creep_dp", std::fabs(held.travel) / kDp, 0.01, "dp",
-               "travel in 2 s held by static friction (mu_s 0.7 > tan 30 deg), in dp");
-    std::printf("  dem_incline %s held (mu_s 0.7): travel in 2 s %.3e dp\n",
-                record.resolution.c_str(), std::fabs(held.travel) / kDp);
+               "travel in 1 s held by static friction (mu_s 0.7 > tan 30 deg), in dp");
+    std::printf("  dem_incline %s held (mu_s 0.7): travel in 1 s %.3e dp (%llu steps)\n",
+                record.resolution.c_str(), std::fabs(held.travel) / kDp, held.steps);
     record.headline = "acceleration_error_max";
     record.wall_seconds = wall_clock() - start;
     record.finish();

@@ -1,7 +1,8 @@
 // scree-validate-dem's scenes at their coarsest resolution (its --quick run, without writing
-// files): every headline within its tolerance (buoyancy, left out of --quick, is run by
-// `scree-validate-dem` in full and by tests/bodies/buoyancy_tests.cpp, label slow). Also the
-// record and map JSON carry the schema's keys.
+// files): every headline and metric within its tolerance (buoyancy, left out of --quick, is run
+// by `scree-validate-dem` in full and by tests/bodies/buoyancy_tests.cpp, label slow); the record
+// JSON carries the schema's keys; the stability map finds every sub-stepped impact stable and
+// the un-sub-stepped ones stable at the bound and unstable well past it.
 #include <catch2/catch.hpp>
 #include <cstdio>
 
@@ -23,6 +24,12 @@ void check_records(const std::vector<ResultRecord>& records, const char* name) {
                           << " (tolerance " << gate.tolerance << ")");
     CHECK(gate.pass);
     CHECK(gate.value <= gate.tolerance);
+    // Every metric of these families within its tolerance too (the sliding regime of the oblique
+    // impact at 3 %, the creep, the elastic energy).
+    for (const Metric& metric : record.metrics) {
+      INFO(metric.name << " = " << metric.value << " (tolerance " << metric.tolerance << ")");
+      CHECK(metric.pass);
+    }
     const std::string json = record_json(record);
     for (const char* key :
          {"\"case\"", "\"backend\": \"cpu\"", "\"resolution\"", "\"resolution_index\"", "\"dp\"",
@@ -58,4 +65,29 @@ TEST_CASE("dem_oblique --quick: Chung & Ooi test 4 spin and e_t within 10 %", "[
 
 TEST_CASE("buoyancy is left out of --quick", "[dem][validation]") {
   CHECK(run_buoyancy(quick()).empty());
+}
+
+TEST_CASE("the DEM stability map: sub-stepping keeps every impact stable", "[dem][validation]") {
+  const std::vector<StabilityRun> runs = run_stability_map(quick());
+  std::printf("%s", stability_table(runs).c_str());
+  REQUIRE(runs.size() == 6 * 7 * 2);
+  bool some_failure = false;
+  for (const StabilityRun& run : runs) {
+    INFO(run.material << " at " << run.step_multiplier << " b, sub-steps "
+                      << (run.substeps ? "on" : "off") << ": " << run.reason);
+    if (run.substeps) {
+      CHECK(run.stable);
+      CHECK(run.restitution == Approx(run.restitution_requested).epsilon(0.02));
+      CHECK(run.substep <= run.bound);  // the plan never steps past the bound
+    } else if (run.step_multiplier <= 1.0) {
+      CHECK(run.stable);
+      CHECK(run.restitution == Approx(run.restitution_requested).epsilon(0.02));
+    }
+    some_failure |= !run.stable;
+  }
+  CHECK(some_failure);  // the map can fail: uncapped steps far past the bound do
+  const std::string json = stability_json(runs);
+  for (const char* key : {"\"map\": \"dem\"", "\"axes\"", "\"runs\"", "\"stable\"", "\"reason\"",
+                          "\"simulated_time\"", "\"wall_seconds\""})
+    CHECK(json.find(key) != std::string::npos);
 }
