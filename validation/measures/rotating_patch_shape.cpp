@@ -52,7 +52,12 @@ double wet_area(const PlaneParticles& fluid, double particle_mass, double h, dou
 
 MeasureResult measure_rotating_patch_shape(const MeasureRequest& request) {
   const io::CaseParameters& p = request.parameters;
-  const double dp = p.dp, h = p.smoothing_length, pixel = 0.25 * dp;
+  // The colour function's h, in dp (1: a void wider than about dp shows; the case's h = 2 dp
+  // would fill gaps of a few dp).
+  const double colour_h = request.number("colour-h", 1.0);
+  if (!(colour_h >= 0.5 && colour_h <= 4.0))
+    throw std::invalid_argument("rotating_patch_shape: --colour-h (in dp) must be in [0.5, 4]");
+  const double dp = p.dp, h = colour_h * dp, pixel = 0.25 * dp;
 
   Series shape{{"t", "area_over_area0", "close_fraction", "KE_over_KE0"}, {}};
   double area0 = 0, energy0 = 0, lowest_energy = 0;
