@@ -357,11 +357,6 @@ MeshDescription read_mesh(const XMLElement& element, const CaseDescription& desc
       "mesh support requires the geometry library; this scree-gencase was built without it "
       "(configure with -DSCREE_WITH_GEOMETRY=ON) or use <box> elements");
 #endif
-  if (description.parameters.dimensions != 3) {
-    attributes.fail(
-        "meshes need a 3D case (dimensions=\"3\"); a 2D case (x-z plane) takes <box> shapes "
-        "only");
-  }
   if (!attributes.has("role")) {
     attributes.fail(
         "required attribute 'role' is missing; add role=\"boundary\", \"fluid\", \"body\" or "

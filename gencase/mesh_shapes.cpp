@@ -13,6 +13,7 @@
 #include "geometry/mesh_import.hpp"
 #include "geometry/mesh_mass_properties.hpp"
 #include "geometry/mesh_repair.hpp"
+#include "geometry/mesh_section.hpp"
 #include "geometry/placement.hpp"
 #include "geometry/size_plausibility.hpp"
 #include "geometry/voxelize.hpp"
@@ -135,6 +136,75 @@ io::BodyMassProperties to_record(const geometry::MassProperties& properties) {
   return record;
 }
 
+// The body record shared by 3D and 2D bodies, with the particle and continuous properties.
+io::BodyRecord body_record(const MeshDescription& description, std::uint32_t body_index,
+                           std::size_t solid_point_count, const geometry::MassProperties& particles,
+                           const geometry::MassProperties& continuous) {
+  io::BodyRecord body;
+  body.index = body_index;
+  body.name = description.name;
+  body.material = description.material;
+  body.density = description.density;
+  body.fill = description.fill == BodyFill::shell ? "shell" : "solid";
+  body.layers = description.fill == BodyFill::shell ? description.layers : 0;
+  body.solid_point_count = solid_point_count;
+  body.particles = to_record(particles);
+  body.mesh = to_record(continuous);
+  body.mesh_file = description.file;
+  body.mesh_units = description.units;
+  body.scale = description.scale;
+  body.rotate_degrees = description.rotate_degrees;
+  body.translate = description.translate;
+  return body;
+}
+
+// 2D cases: the section of the placed mesh by the plane y = 0 on the x-z lattice
+// (mesh_section.hpp), with the roles of the 3D path; bodies are moment-matched to the section
+// and their properties are per unit depth.
+void build_section(const MeshDescription& description, const io::CaseParameters& parameters,
+                   std::uint32_t body_index, const geometry::Mesh& mesh, MeshShape& shape) {
+  const std::string& name = description.file;
+  const geometry::MeshSection section = geometry::slice_mesh_at_y(mesh, 0.0, name);
+  const bool is_body = description.role == ShapeRole::body;
+  const auto select = [&](geometry::FillMode mode, int layers) {
+    return geometry::section_lattice_points(section, parameters.dp, mode, layers, name, is_body);
+  };
+  const int layers = description.layers;
+  geometry::SectionLatticeResult solid;  // bodies: every point of the (matched) solid
+  std::size_t interior_count = 0;
+  if (description.role == ShapeRole::boundary && description.side == BoxSide::outside) {
+    const geometry::SectionLatticeResult walls = select(geometry::FillMode::outer_shell, layers);
+    interior_count = walls.interior_count;
+    shape.keys = sorted_keys(walls.indices, description);
+  } else if (description.role == ShapeRole::boundary && !description.all_layers) {
+    const geometry::SectionLatticeResult walls = select(geometry::FillMode::inner_shell, layers);
+    interior_count = walls.interior_count;
+    shape.keys = sorted_keys(walls.indices, description);
+  } else {
+    solid = select(geometry::FillMode::solid, 0);
+    interior_count = solid.interior_count;
+    shape.keys = sorted_keys(solid.indices, description);
+    if (is_body && description.fill == BodyFill::shell) {
+      shape.keys =
+          sorted_keys(select(geometry::FillMode::inner_shell, layers).indices, description);
+    }
+  }
+  // The summary's volume is the mesh's; its "leak guard" figure is, in 2D, the particle area
+  // (inside points dp²) against the section's area.
+  const double area = geometry::section_mass_properties(section).volume;
+  shape.summary.volume = geometry::mesh_volume(mesh);
+  shape.summary.interior_count = interior_count;
+  shape.summary.level_set_relative_error =
+      std::abs(double(interior_count) * parameters.dp * parameters.dp - area) / area;
+  if (is_body) {
+    shape.body = body_record(description, body_index, solid.indices.size(),
+                             geometry::section_lattice_mass_properties(
+                                 solid.positions, parameters.dp, description.density),
+                             geometry::section_mass_properties(section, description.density));
+    shape.surface = std::make_shared<const geometry::Mesh>(mesh);
+  }
+}
+
 MeshShape build(const MeshDescription& description, const io::CaseParameters& parameters,
                 std::uint32_t body_index) {
   const std::string& name = description.file;
@@ -148,6 +218,11 @@ MeshShape build(const MeshDescription& description, const io::CaseParameters& pa
   shape.summary.size_warning =
       geometry::size_warning(geometry::bounding_box(mesh), parameters.dp, name, description.units);
 
+  if (parameters.dimensions == 2) {
+    build_section(description, parameters, body_index, mesh, shape);
+    return shape;
+  }
+
   const geometry::Lattice lattice{parameters.dp, Eigen::Vector3d::Zero()};
   // Each voxelization runs the leak guard; the first one fills the summary.
   bool summarised = false;
@@ -155,6 +230,9 @@ MeshShape build(const MeshDescription& description, const io::CaseParameters& pa
     geometry::VoxelizeOptions options;
     options.mode = mode;
     options.layers = layers;
+    // Bodies: the solid is moment-matched to the mesh (moment_matching.hpp), so the particles'
+    // volume, centre and inertia are the mesh's to about one particle.
+    options.match_moments = description.role == ShapeRole::body;
     geometry::VoxelizeResult result = geometry::voxelize_mesh(mesh, lattice, options, name);
     if (!summarised) {
       shape.summary.volume = result.mesh_volume;
@@ -195,23 +273,10 @@ MeshShape build(const MeshDescription& description, const io::CaseParameters& pa
   }
 
   if (description.role == ShapeRole::body) {
-    io::BodyRecord body;
-    body.index = body_index;
-    body.name = description.name;
-    body.material = description.material;
-    body.density = description.density;
-    body.fill = description.fill == BodyFill::shell ? "shell" : "solid";
-    body.layers = description.fill == BodyFill::shell ? description.layers : 0;
-    body.solid_point_count = solid.indices.size();
-    body.particles = to_record(
-        geometry::lattice_mass_properties(solid.positions, parameters.dp, description.density));
-    body.mesh = to_record(geometry::mesh_mass_properties(mesh, description.density));
-    body.mesh_file = description.file;
-    body.mesh_units = description.units;
-    body.scale = description.scale;
-    body.rotate_degrees = description.rotate_degrees;
-    body.translate = description.translate;
-    shape.body = body;
+    shape.body = body_record(
+        description, body_index, solid.indices.size(),
+        geometry::lattice_mass_properties(solid.positions, parameters.dp, description.density),
+        geometry::mesh_mass_properties(mesh, description.density));
     shape.surface = std::make_shared<const geometry::Mesh>(mesh);
   }
   return shape;

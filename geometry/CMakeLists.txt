@@ -1,8 +1,8 @@
 # geometry/: mesh import (assimp), checks and repair (CGAL), voxelization to the global particle
 # lattice (OpenVDB) and mass properties. Knows nothing of SPH.
 #
-# Heavy headers are confined: CGAL only in mesh_repair.cpp, OpenVDB only in voxelize.cpp,
-# assimp only in mesh_import.cpp. Public headers expose std and Eigen types only.
+# Heavy headers are confined: CGAL only in mesh_repair.cpp and mesh_slice.cpp, OpenVDB only in
+# voxelize.cpp, assimp only in mesh_import.cpp. Public headers expose std and Eigen types only.
 
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(assimp REQUIRED CONFIG)
@@ -19,10 +19,13 @@ add_library(scree_geometry STATIC
   mesh_import.cpp
   mesh_export.cpp
   mesh_repair.cpp
+  mesh_slice.cpp
+  mesh_section.cpp
   mesh_mass_properties.cpp
   mesh_curvature.cpp
   voxelize.cpp
   lattice_mass_properties.cpp
+  moment_matching.cpp
   check_report.cpp
   # Debris fields (issue 5): no CGAL/OpenVDB/assimp headers in these.
   grain_size_curve.cpp

@@ -15,6 +15,7 @@
 
 #include "geometry/mesh_curvature.hpp"
 #include "geometry/mesh_mass_properties.hpp"
+#include "geometry/moment_matching.hpp"
 
 namespace scree::geometry {
 namespace {
@@ -190,8 +191,56 @@ VoxelizeResult voxelize_mesh(const Mesh& mesh, const Lattice& lattice,
     second.noalias() += relative * relative.transpose();
     if (options.mode == FillMode::solid) take(coord);
   }
-  if (options.mode != FillMode::outer_shell && level_set.interior_count > 0) {
-    const double count = double(level_set.interior_count);
+  double count = double(level_set.interior_count);
+  // Bodies: moment matching over the band points within dp/2 of the surface (|phi| < 1/2 in
+  // index units), in index space about the same reference (moment_matching.hpp).
+  std::vector<LatticeIndex> added, removed;
+  const bool match = options.match_moments && options.mode != FillMode::outer_shell && count > 0;
+  if (match) {
+    std::vector<Eigen::Vector3d> candidates;
+    std::vector<bool> candidate_in_body;
+    std::vector<LatticeIndex> candidate_indices;
+    for (auto voxel = level_set.distance->cbeginValueOn(); voxel; ++voxel) {
+      const float phi = *voxel;
+      if (!(std::abs(phi) < 0.5f)) continue;
+      const openvdb::Coord coord = voxel.getCoord();
+      candidates.emplace_back(double(coord.x() - reference[0]), double(coord.y() - reference[1]),
+                              double(coord.z() - reference[2]));
+      candidate_in_body.push_back(interior.isValueOn(coord));
+      candidate_indices.push_back({coord.x(), coord.y(), coord.z()});
+    }
+    MomentSums current;
+    current.count = count;
+    current.first = first;
+    current.second = second;
+    const MomentSums target = continuous_moment_sums(
+        mesh_mass_properties(mesh), lattice.position(reference), lattice.spacing, 3);
+    const std::vector<bool> toggles =
+        moment_matching_toggles(current, target, candidates, candidate_in_body);
+    for (std::size_t c = 0; c < candidates.size(); ++c) {
+      if (!toggles[c]) continue;
+      const double sign = candidate_in_body[c] ? -1.0 : 1.0;
+      count += sign;
+      first += sign * candidates[c];
+      second.noalias() += sign * candidates[c] * candidates[c].transpose();
+      (candidate_in_body[c] ? removed : added).push_back(candidate_indices[c]);
+    }
+    std::sort(removed.begin(), removed.end());
+    result.points_added = added.size();
+    result.points_removed = removed.size();
+    if (options.mode == FillMode::solid && !removed.empty()) {
+      std::size_t kept = 0;
+      for (std::size_t n = 0; n < result.indices.size(); ++n) {
+        if (std::binary_search(removed.begin(), removed.end(), result.indices[n])) continue;
+        result.indices[kept] = result.indices[n];
+        result.positions[kept] = result.positions[n];
+        ++kept;
+      }
+      result.indices.resize(kept);
+      result.positions.resize(kept);
+    }
+  }
+  if (options.mode != FillMode::outer_shell && count > 0) {
     const Eigen::Vector3d mean = first / count;
     const Eigen::Matrix3d covariance = second - count * mean * mean.transpose();  // Σ r rᵀ about R
     const double dp = lattice.spacing;
@@ -208,8 +257,17 @@ VoxelizeResult voxelize_mesh(const Mesh& mesh, const Lattice& lattice,
     for (auto voxel = level_set.distance->cbeginValueOn(); voxel; ++voxel) {
       const float phi = *voxel;
       const bool selected = inner ? (phi < 0.0f && phi > -layers) : (phi >= 0.0f && phi < layers);
-      if (selected) take(voxel.getCoord());
+      if (!selected) continue;
+      const openvdb::Coord coord = voxel.getCoord();
+      if (!removed.empty() && std::binary_search(removed.begin(), removed.end(),
+                                                 LatticeIndex{coord.x(), coord.y(), coord.z()}))
+        continue;
+      take(coord);
     }
+  }
+  for (const LatticeIndex& index : added) {  // outside points the matched solid took
+    result.indices.push_back(index);
+    result.positions.push_back(lattice.position(index));
   }
   result.seconds_points = seconds_since(start);
   if (level_set.interior_count == 0 || result.indices.empty()) {

@@ -50,12 +50,18 @@ struct VoxelizeOptions {
   FillMode mode = FillMode::solid;
   int layers = 1;                  ///< shell thickness in particle layers (shell modes)
   double volume_tolerance = 0.02;  ///< leak guard: |V_ls − V_mesh| / V_mesh allowed
+  /// Bodies (solid and inner_shell modes): moment-match the solid to the mesh's volume, centre
+  /// and inertia (moment_matching.hpp) by adding or removing lattice points within dp/2 of the
+  /// surface; the selection and solid_properties are then those of the matched solid.
+  bool match_moments = false;
 };
 
 struct VoxelizeResult {
   std::vector<LatticeIndex> indices;       ///< selected lattice points
   std::vector<Eigen::Vector3d> positions;  ///< origin + (index + 0.5) dp, same order
   std::size_t interior_count = 0;          ///< points inside the surface (all modes)
+  std::size_t points_added = 0;            ///< match_moments: outside points taken into the solid
+  std::size_t points_removed = 0;          ///< match_moments: inside points left out of the solid
   /// Mass properties of the full solid's particles (all interior points, for solid and
   /// inner_shell modes; left zero for outer_shell, i.e. walls), at unit density: point masses
   /// dp³, as lattice_mass_properties gives for the solid fill. Scale with with_density().

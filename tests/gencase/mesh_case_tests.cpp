@@ -40,6 +40,23 @@ scree::geometry::Mesh cube(double low, double high) {
   return scree::geometry::make_box(Eigen::Vector3d::Constant(low), Eigen::Vector3d::Constant(high));
 }
 
+// A cylinder of `radius` along the y axis (length 1, from y = -0.5 to 0.5) centred at
+// (x, 0, z): its section by the plane of a 2D case is a disc.
+scree::geometry::Mesh cylinder_along_y(double radius, double x, double z, int segments = 256) {
+  scree::geometry::Mesh mesh = scree::geometry::make_cylinder(radius, 1.0, segments);
+  for (Eigen::Vector3d& v : mesh.vertices) v = Eigen::Vector3d(x + v.x(), v.z(), z - v.y());
+  return mesh;
+}
+
+// A 2D case of dp = 0.02 (x-z plane); the shapes start at line 4.
+CaseXmlParts parts_2d(std::vector<std::string> shapes) {
+  CaseXmlParts parts;
+  parts.case_attributes = R"(name="mesh_test_2d" dimensions="2")";
+  parts.geometry_attributes = R"(dp="0.02" domain_min="-0.2 0 -0.2" domain_max="1.2 0 1.2")";
+  parts.shapes = std::move(shapes);
+  return parts;
+}
+
 // A 3D case of dp = 0.1 in a domain that holds everything below; the shapes start at line 4.
 CaseXmlParts parts_3d(std::vector<std::string> shapes) {
   CaseXmlParts parts;
@@ -374,7 +391,10 @@ TEST_CASE("mesh repairs and implausible sizes are reported", "[gencase][mesh]") 
   CHECK(warning.find("pebble.stl") != std::string::npos);
   CHECK(warning.find("units m") != std::string::npos);
   CHECK(warning.find("check the units") != std::string::npos);
-  CHECK(small.data.bodies->bodies[0].particle_count == 4 * 4 * 4);
+  // Moment-matched (moment_matching.hpp): the particle volume is the cube's 0.35³ m³ to within
+  // one particle of dp³ (the plain inside points would be 4 x 4 x 4 = 64: the faces at 1.85
+  // lie on lattice coordinates).
+  CHECK(std::abs(double(small.data.bodies->bodies[0].particle_count) - 42.875) < 1.0);
 }
 
 TEST_CASE("bodies may not overlap walls or each other", "[gencase][mesh][body][errors]") {
@@ -471,11 +491,109 @@ TEST_CASE("mesh attributes are checked", "[gencase][mesh][errors]") {
   reader_error(R"(role="boundary" file="a.stl" units="m" scale="0")", "positive number");
   reader_error(R"(role="boundary" file="a.stl" units="m" scale="1 2")", "positive number");
   reader_error(R"(role="boundary" file="a.stl" units="m" colour="red")", "unknown attribute");
-  // Meshes need a 3D case.
-  CaseXmlParts flat;
-  flat.shapes = {R"(<box role="fluid" min="0 0 0" max="1 0 1"/>)",
-                 mesh_element(R"(role="boundary" file="a.stl" units="m")")};
-  check_error(flat, 5, {"need a 3D case"});
+}
+
+TEST_CASE("2D cases: a box mesh gives the particles of the equivalent 2D box",
+          "[gencase][mesh][2d]") {
+  // The box spans y in [-0.5, 0.5]: its section by y = 0 is the rectangle [0, 1] x [0, 0.6].
+  const std::string file = write_mesh(
+      "box_2d.stl",
+      scree::geometry::make_box(Eigen::Vector3d(0, -0.5, 0), Eigen::Vector3d(1, 0.5, 0.6)));
+  const std::string fluid = R"(<box role="fluid" min="0.2 0 0.1" max="0.8 0 0.4"/>)";
+  for (const char* layers : {"1", "3"}) {
+    const GeneratedCase box = generate(
+        parts_2d({std::string(R"(<box role="boundary" min="0 0 0" max="1 0 0.6" layers=")") +
+                      layers + "\"/>",
+                  fluid}));
+    const GeneratedCase mesh =
+        generate(parts_2d({mesh_element("role=\"boundary\" file=\"" + file +
+                                        "\" units=\"m\" layers=\"" + layers + "\""),
+                           fluid}));
+    check_same_particles(box, mesh);
+  }
+  const GeneratedCase box_inside = generate(
+      parts_2d({R"(<box role="boundary" min="0 0 0" max="1 0 0.6" side="inside" layers="2"/>)",
+                R"(<box role="fluid" min="0.3 0 0.2" max="0.7 0 0.4"/>)"}));
+  const GeneratedCase mesh_inside =
+      generate(parts_2d({mesh_element("role=\"boundary\" file=\"" + file +
+                                      "\" units=\"m\" side=\"inside\" layers=\"2\""),
+                         R"(<box role="fluid" min="0.3 0 0.2" max="0.7 0 0.4"/>)"}));
+  check_same_particles(box_inside, mesh_inside);
+}
+
+TEST_CASE("2D cases: a cylinder obstacle, a void and a body sliced by the x-z plane",
+          "[gencase][mesh][2d][body]") {
+  const double radius = 0.1, dp = 0.02;  // D/dp = 10 for the obstacle
+  const std::string obstacle =
+      write_mesh("obstacle_2d.stl", cylinder_along_y(radius, 0.5013, 0.2987));
+  const std::string tank =
+      R"(<box role="boundary" min="0 0 0" max="1 0 1" open="top" layers="2"/>)";
+  const std::string water = R"(<box role="fluid" min="0 0 0" max="1 0 0.6"/>)";
+  SECTION("a boundary obstacle: walls of the disc, no fluid inside it") {
+    const GeneratedCase generated =
+        generate(parts_2d({tank, water,
+                           mesh_element("role=\"boundary\" file=\"" + obstacle +
+                                        "\" units=\"m\" side=\"inside\" layers=\"2\"")}));
+    CHECK(generated.data.parameters.dimensions == 2);
+    CHECK(generated.statistics.particles_per_mesh[0] > 0);
+    const auto positions = positions_of(generated);
+    const auto kinds = kinds_of(generated);
+    std::size_t walls_in_disc = 0;
+    for (std::size_t i = 0; i < kinds.size(); ++i) {
+      REQUIRE(positions[i][1] == 0.0);
+      const double r = std::hypot(positions[i][0] - 0.5013, positions[i][2] - 0.2987);
+      if (r < radius - 2.5 * dp)
+        CHECK(scree::particle_type(kinds[i]) == scree::ParticleType::fluid);
+      if (r < radius && scree::particle_type(kinds[i]) == scree::ParticleType::boundary)
+        ++walls_in_disc;
+      if (r < radius - 1e-4 && r > radius - 2.0 * dp + 1e-4)
+        CHECK(scree::particle_type(kinds[i]) == scree::ParticleType::boundary);
+    }
+    CHECK(walls_in_disc == generated.statistics.particles_per_mesh[0]);
+  }
+  SECTION("a void: the disc holds no fluid") {
+    const GeneratedCase generated = generate(parts_2d(
+        {tank, water, mesh_element("role=\"void\" file=\"" + obstacle + "\" units=\"m\"")}));
+    const auto positions = positions_of(generated);
+    for (const auto& p : positions)
+      CHECK(std::hypot(p[0] - 0.5013, p[2] - 0.2987) > radius - 0.5 * dp);
+    // About the disc's area in lattice points.
+    CHECK(std::abs(double(generated.statistics.fluid_removed_by_void) -
+                   M_PI * radius * radius / (dp * dp)) < 0.1 * M_PI * radius * radius / (dp * dp));
+  }
+  SECTION("a body: mass properties per unit depth from the particles and the section") {
+    const double body_radius = 0.2, density = 2650;  // D/dp = 20
+    const std::string disc =
+        write_mesh("body_2d.stl", cylinder_along_y(body_radius, 0.5031, 0.3987, 512));
+    const GeneratedCase generated =
+        generate(parts_2d({tank, water,
+                           mesh_element("role=\"body\" name=\"disc\" file=\"" + disc +
+                                        "\" units=\"m\" material=\"granite\" density=\"2650\"")}));
+    REQUIRE(generated.data.bodies);
+    const scree::io::BodyRecord& body = generated.data.bodies->bodies[0];
+    CHECK(body.particle_count == body.solid_point_count);
+    CHECK(body.particles.mass == Approx(double(body.particle_count) * density * dp * dp));
+    const double area = M_PI * body_radius * body_radius;
+    const double polar = 0.5 * density * area * body_radius * body_radius;  // about y
+    CHECK(body.mesh.volume == Approx(area).epsilon(1e-4));
+    CHECK(body.mesh.inertia[4] == Approx(polar).epsilon(1e-4));
+    CHECK(std::abs(body.particles.volume / area - 1.0) < 0.01);
+    CHECK(std::abs(body.particles.inertia[4] / polar - 1.0) < 0.01);
+    CHECK(std::abs(body.particles.centre[0] - 0.5031) < 0.01 * body_radius);
+    CHECK(body.particles.centre[1] == 0.0);
+    CHECK(std::abs(body.particles.centre[2] - 0.3987) < 0.01 * body_radius);
+    CHECK(generated.statistics.fluid_removed_by_body > 0);
+  }
+  SECTION("a mesh the plane misses is an error naming the line and the file") {
+    const std::string above = write_mesh("above_2d.stl", [] {
+      scree::geometry::Mesh mesh = cylinder_along_y(0.1, 0.5, 0.3);
+      for (Eigen::Vector3d& v : mesh.vertices) v.y() += 2.0;
+      return mesh;
+    }());
+    check_error(parts_2d({tank, water,
+                          mesh_element("role=\"boundary\" file=\"" + above + "\" units=\"m\"")}),
+                6, {"above_2d.stl", "does not cross the plane y = 0", "y range"});
+  }
 }
 
 #endif  // SCREE_GENCASE_HAVE_GEOMETRY

@@ -8,6 +8,7 @@ if(TARGET scree_geometry)
       test_mesh_import.cpp
       test_mesh_repair.cpp
       test_voxelize.cpp
+      test_mesh_section.cpp
       test_scans.cpp
       test_check_report.cpp
       test_procedural_rock.cpp

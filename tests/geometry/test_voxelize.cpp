@@ -19,21 +19,32 @@ namespace {
 struct Errors {
   double volume;
   double inertia;  // largest relative error of the principal moments (diagonal here)
+  // The same against the mesh's own continuous properties (mesh_mass_properties), which the
+  // discretization converges to; the closed form differs from them by the faceting.
+  double mesh_volume;
+  double mesh_inertia;
 };
 
+// `match`: the body discretization (moment-matched, moment_matching.hpp), else the plain
+// lattice points inside the surface.
 Errors voxel_errors(const Mesh& mesh, double dp, double exact_volume,
-                    const Eigen::Vector3d& exact_inertia_diagonal) {
+                    const Eigen::Vector3d& exact_inertia_diagonal, bool match = true) {
   Lattice lattice;
   lattice.spacing = dp;
-  const VoxelizeResult voxels = voxelize_mesh(mesh, lattice);
+  VoxelizeOptions options;
+  options.match_moments = match;
+  const VoxelizeResult voxels = voxelize_mesh(mesh, lattice, options);
   const MassProperties p = lattice_mass_properties(voxels.positions, dp, 1.0);
-  double inertia_error = 0.0;
+  const MassProperties continuous = mesh_mass_properties(mesh);
+  double inertia_error = 0.0, mesh_inertia_error = 0.0;
   for (int axis = 0; axis < 3; ++axis) {
-    inertia_error =
-        std::max(inertia_error,
-                 std::abs(p.inertia_about_centre(axis, axis) / exact_inertia_diagonal[axis] - 1.0));
+    const double moment = p.inertia_about_centre(axis, axis);
+    inertia_error = std::max(inertia_error, std::abs(moment / exact_inertia_diagonal[axis] - 1.0));
+    mesh_inertia_error = std::max(
+        mesh_inertia_error, std::abs(moment / continuous.inertia_about_centre(axis, axis) - 1.0));
   }
-  return {std::abs(p.volume / exact_volume - 1.0), inertia_error};
+  return {std::abs(p.volume / exact_volume - 1.0), inertia_error,
+          std::abs(p.volume / continuous.volume - 1.0), mesh_inertia_error};
 }
 
 // An off-lattice centre so that no symmetry of the lattice flatters the count.
@@ -45,30 +56,38 @@ const Eigen::Vector3d centre(0.0137, -0.0291, 0.0063);
 // several seeded random offsets, as their largest and root-mean-square values.
 struct OffsetStatistics {
   double volume_max = 0, volume_rms = 0, inertia_max = 0, inertia_rms = 0;
+  double mesh_volume_rms = 0, mesh_inertia_rms = 0;  // against the mesh (Errors)
 };
 
 template <typename MakeMesh>
 OffsetStatistics offset_statistics(MakeMesh make_mesh, double dp, double exact_volume,
-                                   const Eigen::Vector3d& exact_inertia, int trials = 8) {
+                                   const Eigen::Vector3d& exact_inertia, bool match = true,
+                                   int trials = 8) {
   std::mt19937 generator(7);
   std::uniform_real_distribution<double> fraction(0.0, 1.0);
   OffsetStatistics statistics;
   for (int trial = 0; trial < trials; ++trial) {
     const Eigen::Vector3d offset(fraction(generator), fraction(generator), fraction(generator));
-    const Errors errors = voxel_errors(make_mesh(dp * offset), dp, exact_volume, exact_inertia);
+    const Errors errors =
+        voxel_errors(make_mesh(dp * offset), dp, exact_volume, exact_inertia, match);
     statistics.volume_max = std::max(statistics.volume_max, errors.volume);
     statistics.inertia_max = std::max(statistics.inertia_max, errors.inertia);
     statistics.volume_rms += errors.volume * errors.volume / trials;
     statistics.inertia_rms += errors.inertia * errors.inertia / trials;
+    statistics.mesh_volume_rms += errors.mesh_volume * errors.mesh_volume / trials;
+    statistics.mesh_inertia_rms += errors.mesh_inertia * errors.mesh_inertia / trials;
   }
   statistics.volume_rms = std::sqrt(statistics.volume_rms);
   statistics.inertia_rms = std::sqrt(statistics.inertia_rms);
+  statistics.mesh_volume_rms = std::sqrt(statistics.mesh_volume_rms);
+  statistics.mesh_inertia_rms = std::sqrt(statistics.mesh_inertia_rms);
   return statistics;
 }
 
 std::ostream& operator<<(std::ostream& out, const OffsetStatistics& s) {
   return out << "volume max " << s.volume_max << " rms " << s.volume_rms << ", inertia max "
-             << s.inertia_max << " rms " << s.inertia_rms;
+             << s.inertia_max << " rms " << s.inertia_rms << "; against the mesh: volume rms "
+             << s.mesh_volume_rms << ", inertia rms " << s.mesh_inertia_rms;
 }
 
 }  // namespace
@@ -80,20 +99,28 @@ TEST_CASE("a voxelized sphere has the volume and inertia of the sphere", "[geome
   auto sphere = [&](const Eigen::Vector3d& centre) {
     return make_icosphere(radius, 5, centre);  // 20480 triangles, 0.05 % below the sphere
   };
+  const OffsetStatistics plain_20 =
+      offset_statistics(sphere, 2 * radius / 20, volume, inertia, false);
   const OffsetStatistics at_10 = offset_statistics(sphere, 2 * radius / 10, volume, inertia);
   const OffsetStatistics at_20 = offset_statistics(sphere, 2 * radius / 20, volume, inertia);
   const OffsetStatistics at_40 = offset_statistics(sphere, 2 * radius / 40, volume, inertia);
-  INFO("D/dp 10: " << at_10 << "\nD/dp 20: " << at_20 << "\nD/dp 40: " << at_40);
+  INFO("inside points, D/dp 20: " << plain_20 << "\nmatched, D/dp 10: " << at_10
+                                  << "\nmatched, D/dp 20: " << at_20
+                                  << "\nmatched, D/dp 40: " << at_40);
+  // The plain inside points already meet 1 % for the sphere.
+  CHECK(plain_20.volume_max < 0.01);
+  CHECK(plain_20.inertia_max < 0.01);
   // Every offset within 1 % at D/dp = 20.
   CHECK(at_20.volume_max < 0.01);
   CHECK(at_20.inertia_max < 0.01);
   CHECK(at_40.volume_max < 0.005);
   CHECK(at_40.inertia_max < 0.005);
-  // Converging: each halving of dp cuts the rms error by more than a factor of 2.
-  CHECK(at_20.volume_rms < 0.5 * at_10.volume_rms);
-  CHECK(at_40.volume_rms < 0.5 * at_20.volume_rms);
-  CHECK(at_20.inertia_rms < 0.5 * at_10.inertia_rms);
-  CHECK(at_40.inertia_rms < 0.5 * at_20.inertia_rms);
+  // Converging to the mesh: each halving of dp cuts the rms error against the mesh by more
+  // than a factor of 2 (against the closed form the faceting's 0.05-0.1 % remains).
+  CHECK(at_20.mesh_volume_rms < 0.5 * at_10.mesh_volume_rms);
+  CHECK(at_40.mesh_volume_rms < 0.5 * at_20.mesh_volume_rms);
+  CHECK(at_20.mesh_inertia_rms < 0.5 * at_10.mesh_inertia_rms);
+  CHECK(at_40.mesh_inertia_rms < 0.5 * at_20.mesh_inertia_rms);
 }
 
 TEST_CASE("a voxelized cube matches the cube, at any offset and rotation", "[geometry][voxelize]") {
@@ -102,10 +129,13 @@ TEST_CASE("a voxelized cube matches the cube, at any offset and rotation", "[geo
   const Eigen::Vector3d inertia = Eigen::Vector3d::Constant(volume * side * side / 6.0);
   SECTION("axis aligned, off the lattice") {
     const Mesh cube = make_box(centre, centre + Eigen::Vector3d::Constant(side));
-    const Errors errors = voxel_errors(cube, dp, volume, inertia);
+    const Errors errors = voxel_errors(cube, dp, volume, inertia, false);
     CHECK(errors.volume < 1e-12);  // 20 x 20 x 20 points exactly
     CHECK(errors.inertia < 0.01);  // point masses: 1 − 1/20² of the continuous value
     CHECK(errors.inertia == Approx(1.0 / 400).epsilon(1e-6));
+    const Errors matched = voxel_errors(cube, dp, volume, inertia);
+    CHECK(matched.volume < 0.01);
+    CHECK(matched.inertia < 0.01);
   }
   SECTION("rotated") {
     Mesh cube =
@@ -116,12 +146,16 @@ TEST_CASE("a voxelized cube matches the cube, at any offset and rotation", "[geo
     apply_placement(placement, cube);
     Lattice lattice;
     lattice.spacing = dp;
-    const VoxelizeResult voxels = voxelize_mesh(cube, lattice);
-    const MassProperties p = lattice_mass_properties(voxels.positions, dp, 1.0);
-    CHECK(std::abs(p.volume / volume - 1.0) < 0.01);
-    // Rotate the continuous inertia (isotropic for a cube) and compare the whole tensor.
-    const Eigen::Matrix3d exact = inertia.asDiagonal();
-    CHECK((p.inertia_about_centre - exact).norm() < 0.01 * exact.norm());
+    for (const bool match : {false, true}) {
+      VoxelizeOptions options;
+      options.match_moments = match;
+      const VoxelizeResult voxels = voxelize_mesh(cube, lattice, options);
+      const MassProperties p = lattice_mass_properties(voxels.positions, dp, 1.0);
+      CHECK(std::abs(p.volume / volume - 1.0) < 0.01);
+      // Rotate the continuous inertia (isotropic for a cube) and compare the whole tensor.
+      const Eigen::Matrix3d exact = inertia.asDiagonal();
+      CHECK((p.inertia_about_centre - exact).norm() < 0.01 * exact.norm());
+    }
   }
 }
 
@@ -135,21 +169,26 @@ TEST_CASE("a voxelized cylinder matches the cylinder", "[geometry][voxelize]") {
   auto cylinder = [&](const Eigen::Vector3d& centre) {
     return make_cylinder(radius, height, 512, centre);  // area 0.003 % below the circle
   };
+  const OffsetStatistics plain_20 =
+      offset_statistics(cylinder, 2 * radius / 20, volume, inertia, false);
   const OffsetStatistics at_10 = offset_statistics(cylinder, 2 * radius / 10, volume, inertia);
   const OffsetStatistics at_20 = offset_statistics(cylinder, 2 * radius / 20, volume, inertia);
   const OffsetStatistics at_40 = offset_statistics(cylinder, 2 * radius / 40, volume, inertia);
-  INFO("D/dp 10: " << at_10 << "\nD/dp 20: " << at_20 << "\nD/dp 40: " << at_40);
+  INFO("inside points, D/dp 20: " << plain_20 << "\nmatched, D/dp 10: " << at_10
+                                  << "\nmatched, D/dp 20: " << at_20
+                                  << "\nmatched, D/dp 40: " << at_40);
+  // The plain inside points of the circular section fluctuate with the offset (Gauss circle
+  // problem): I_zz = M R²/2 is off by up to 1.8 % at D/dp = 20. Moment matching removes this.
+  CHECK(plain_20.inertia_max > 0.01);
+  // Every offset within 1 % at D/dp = 20.
   CHECK(at_20.volume_max < 0.01);
-  // The circular section's lattice count fluctuates more than a sphere's (Gauss circle
-  // problem): at D/dp = 20 the axial moment I_zz = M R²/2 is off by up to ~2 % for an unlucky
-  // offset (1.3 % rms); every offset is within 1 % from D/dp = 40.
-  CHECK(at_20.inertia_rms < 0.02);
+  CHECK(at_20.inertia_max < 0.01);
   CHECK(at_40.volume_max < 0.005);
-  CHECK(at_40.inertia_max < 0.01);
-  CHECK(at_20.volume_rms < 0.5 * at_10.volume_rms);
-  CHECK(at_40.volume_rms < 0.5 * at_20.volume_rms);
-  CHECK(at_20.inertia_rms < 0.5 * at_10.inertia_rms);
-  CHECK(at_40.inertia_rms < 0.5 * at_20.inertia_rms);
+  CHECK(at_40.inertia_max < 0.005);
+  CHECK(at_20.mesh_volume_rms < 0.5 * at_10.mesh_volume_rms);
+  CHECK(at_40.mesh_volume_rms < 0.5 * at_20.mesh_volume_rms);
+  CHECK(at_20.mesh_inertia_rms < 0.5 * at_10.mesh_inertia_rms);
+  CHECK(at_40.mesh_inertia_rms < 0.5 * at_20.mesh_inertia_rms);
 }
 
 TEST_CASE("particles sit on the one global lattice", "[geometry][voxelize]") {
