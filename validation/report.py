@@ -31,10 +31,10 @@ def load(folders):
         for path in sorted(glob.glob(os.path.join(folder, "stability", "*.json"))):
             with open(path) as map_file:
                 maps.append(json.load(map_file))
-    # one record per (case, resolution, backend): the last folder given wins
+    # one record per (case, variant, resolution, backend): the last folder given wins
     unique = {}
     for record in records:
-        unique[(record["case"], record["resolution"], record["backend"])] = record
+        unique[(record["case"], record.get("variant_key", ""), record["resolution"], record["backend"])] = record
     return list(unique.values()), maps
 
 
@@ -67,7 +67,7 @@ def speed_accuracy_chart(case, records, path):
         for record, xi, yi in zip(points, x, y):
             axes.annotate(record["resolution"], (xi, yi), textcoords="offset points", xytext=(5, 4), fontsize=8)
         plotted = True
-        dual = [r for r in points if r.get("particles") and r.get("steps") and r.get("kind") != "dem"]
+        dual = [r for r in points if r.get("particles") and r.get("steps") and r.get("dualsphysics_rate")]
         for record in dual:
             cost = record["particles"] * record["steps"] / DUALSPHYSICS_RATE[backend]
             axes.axvline(cost, color="grey", linestyle=":", linewidth=0.8)
@@ -198,8 +198,32 @@ def first_failures(document):
     return lines
 
 
+def variant_section(records, variants):
+    """Model no more than the scene needs: each variant against the base model at the same
+    resolution and backend."""
+    out = ["## Model no more than the scene needs", "",
+           "The same scene modelled two ways, at the same resolution and on the same machine: what the",
+           "extra model costs and what it changes in the measured result.", "",
+           "| case | model | backend | resolution | particles | steps | wall s | result |",
+           "|---|---|---|---|---:|---:|---:|---|"]
+    for variant in sorted(variants, key=lambda r: (r["case"], r["backend"], r["resolution_index"])):
+        base = next((r for r in records if r["case"] == variant["case"] and r["backend"] == variant["backend"]
+                     and r["resolution"] == variant["resolution"]), None)
+        for record, label in ((base, "as shipped"), (variant, variant["variant"])):
+            if record is None:
+                continue
+            values = ", ".join(f"{m['name']} = {format_value(m['value'])}" for m in record.get("metrics", [])
+                               if not m["informative"] or m["name"] == record["error"]["name"])
+            out.append(f"| {record['case']} | {label} | {record['backend']} | {record['resolution']} | "
+                       f"{record.get('particles') or '-'} | {record.get('steps') or '-'} | "
+                       f"{format_value(record.get('wall_seconds'))} | {values} |")
+    return out + [""]
+
+
 def write_report(folders, docs):
     records, maps = load(folders)
+    variants = [r for r in records if r.get("variant_key")]
+    records = [r for r in records if not r.get("variant_key")]
     chart_dir = os.path.join(docs, "validation")
     os.makedirs(chart_dir, exist_ok=True)
     out = ["# Validation", "",
@@ -265,6 +289,8 @@ def write_report(folders, docs):
         chart = os.path.join(chart_dir, f"{case}_series.png")
         if series_chart(case, case_records, chart):
             out += [f"![{case}: measured against the reference](validation/{os.path.basename(chart)})", ""]
+    if variants:
+        out += variant_section(records, variants)
     if maps:
         out += ["## Stability maps", "",
                 "Each cell is one run: ok = stable, else the first letters of the reason (validation/stability.py",

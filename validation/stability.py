@@ -116,7 +116,9 @@ def run_maps(options, tools, context):
                     "axes": ["cfl", "integrator", "diffusion", "boundary"],
                     "criteria": {"energy_growth_limit": ENERGY_GROWTH_LIMIT, "still_limit": spec["still_limit"]},
                     "wall_seconds": time.time() - started, "runs": runs}
-        path = os.path.join(options.work, "stability", spec["map"] + ".json")
+        folder = os.path.join(os.path.dirname(options.results), "stability")
+        os.makedirs(folder, exist_ok=True)
+        path = os.path.join(folder, spec["map"] + ".json")
         with open(path + ".tmp", "w") as out:
             json.dump(document, out, indent=1)
         os.replace(path + ".tmp", path)

@@ -119,7 +119,8 @@ def run_resolution(spec, resolution, index, options, tools, context, variant=Non
               "device": context["device"], "resolution": label, "resolution_index": index,
               "dp": resolution["dp"], "reference": spec.get("reference", ""),
               "date": time.strftime("%Y-%m-%d"), "quick": options.quick,
-              "variant": variant["label"] if variant else "", "variant_key": variant_key}
+              "variant": variant["label"] if variant else "", "variant_key": variant_key,
+              "dualsphysics_rate": bool(spec.get("dualsphysics_rate"))}
     case_xml = variant["case"] if variant else spec["case"]
     gencase = [tools["gencase"], os.path.join(SOURCE, case_xml), case_dir, "--dp", repr(resolution["dp"]),
                "--quiet"]
@@ -224,10 +225,10 @@ def compare_with(spec, record, base):
 
 
 def write_record(options, record):
-    os.makedirs(os.path.join(options.work, "results"), exist_ok=True)
+    os.makedirs(options.results, exist_ok=True)
     safe = record["resolution"].replace("/", "_").replace(" ", "")
     variant = "_" + record["variant_key"] if record.get("variant_key") else ""
-    path = os.path.join(options.work, "results", f"{record['case']}{variant}__{safe}__{record['backend']}.json")
+    path = os.path.join(options.results, f"{record['case']}{variant}__{safe}__{record['backend']}.json")
     temporary = path + ".tmp"
     with open(temporary, "w") as out:
         json.dump(record, out, indent=1)
@@ -277,6 +278,7 @@ def main():
     parser.add_argument("--gpu", action="store_true", help="run the solver on the GPU (--backend gpu)")
     parser.add_argument("--build", default=os.path.join(SOURCE, "build"), help="build folder (default build/)")
     parser.add_argument("--work", default=os.path.join(SOURCE, "out", "validation"), help="run folder")
+    parser.add_argument("--results", default="", help="where the result records go (default WORK/results)")
     parser.add_argument("--cases", default="", help="comma-separated case names (default: all)")
     parser.add_argument("--threads", type=int, default=0, help="CPU threads for the solver")
     parser.add_argument("--shared", default=os.path.join(os.path.dirname(SOURCE), "shared"),
@@ -296,6 +298,7 @@ def main():
     options = parser.parse_args()
     options.backend = "gpu" if options.gpu else "cpu"
     options.work = os.path.abspath(options.work)
+    options.results = os.path.abspath(options.results or os.path.join(options.work, "results"))
     tools = {"gencase": find_tool(options.build, "gencase/scree-gencase"),
              "solver": find_tool(options.build, "solver/scree-solver"),
              "measure": find_tool(options.build, "validation/scree-measure"),
