@@ -222,3 +222,40 @@ TEST_CASE("bad initial fields name file, line and element", "[gencase][fields][e
     check_error(parts, 6, "<velocity>", "unexpected element");
   }
 }
+
+TEST_CASE("cases/taylor_green and cases/rotating_patch build with their initial fields",
+          "[gencase][fields][cases]") {
+  ReadOptions options;
+  options.dp_override = 0.04;
+  {
+    const GeneratedCase generated = build_case(
+        read_case_xml(std::string(SCREE_SOURCE_DIR) + "/cases/taylor_green/case.xml", options));
+    REQUIRE(generated.statistics.fluid_count == 625);
+    CHECK(generated.data.parameters.periodic[0]);
+    CHECK(generated.data.parameters.periodic[2]);
+    // Mean of |v|^2 over the midpoint lattice: exactly U^2 / 2.
+    const auto velocity = generated.data.particles.get_field<float>("velocity", 3);
+    double sum = 0;
+    for (std::size_t i = 0; i < 625; ++i)
+      sum += velocity[3 * i] * velocity[3 * i] + velocity[3 * i + 2] * velocity[3 * i + 2];
+    CHECK(sum / 625 == Approx(0.5).epsilon(1e-6));
+  }
+  {
+    const GeneratedCase generated = build_case(
+        read_case_xml(std::string(SCREE_SOURCE_DIR) + "/cases/rotating_patch/case.xml", options));
+    REQUIRE(generated.statistics.fluid_count == 625);
+    const scree::io::CaseParameters& p = generated.data.parameters;
+    const auto positions = positions_of(generated);
+    const auto density = generated.data.particles.get_field<float>("density", 1);
+    // 25 points per side: one particle sits at the centre (0.5, 0.5).
+    int centre = 0;
+    for (std::size_t i = 0; i < positions.size(); ++i) {
+      if (std::abs(positions[i][0] - 0.5) > 1e-9 || std::abs(positions[i][2] - 0.5) > 1e-9)
+        continue;
+      const double pressure = p.eos_b * (std::pow(density[i] / p.reference_density, p.gamma) - 1.0);
+      CHECK(pressure == Approx(-0.147343).epsilon(1e-4));
+      ++centre;
+    }
+    CHECK(centre == 1);
+  }
+}
