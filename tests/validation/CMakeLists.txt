@@ -4,7 +4,8 @@
 # dambreak2d_validation.cpp and hydrostatic2d_validation.cpp are the harness tests/gpu compiles
 # into gpu_validation_tests (the same cases with --backend gpu, for GPU machines without python).
 if(TARGET scree_validation)
-  scree_add_test(NAME measure_tests LABELS unit SOURCES measure_tests.cpp LIBRARIES scree_validation)
+  scree_add_test(NAME measure_tests LABELS unit SOURCES measure_tests.cpp fluid_test_measure_tests.cpp
+    LIBRARIES scree_validation)
 endif()
 find_package(Python3 COMPONENTS Interpreter)
 if(TARGET scree-gencase AND TARGET scree-measure AND Python3_Interpreter_FOUND)
