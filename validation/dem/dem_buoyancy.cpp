@@ -34,8 +34,9 @@ struct Tank {
   double surface() const { return (depth + 0.5) * dp; }  // fluid points z = dp .. depth dp
 };
 
+// The periodic width holds at least 5 cells of the kernel support (8 particles at hdp 1.5).
 Tank make_tank(int side) {
-  return {side, kSide / side, side + 2, 4 * side, 2 * side};
+  return {side, kSide / side, side + 2 > 8 ? side + 2 : 8, 4 * side, 2 * side};
 }
 
 io::CaseData cube_in_tank(const Tank& tank, double density) {
@@ -104,6 +105,7 @@ std::vector<ResultRecord> run_buoyancy(const Options& options) {
     return records;
   }
   for (int index = 0; index < 3; ++index) {
+    if (!options.runs_resolution(index)) continue;
     const Tank tank = make_tank(kSideCells[index]);
     ResultRecord record;
     record.case_name = "buoyancy";

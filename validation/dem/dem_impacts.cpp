@@ -126,8 +126,8 @@ ResultRecord impact_record(const std::string& name, const std::string& title, in
 
 std::vector<ResultRecord> run_restitution(const Options& options) {
   std::vector<ResultRecord> records;
-  const int count = options.quick ? 1 : 3;
-  for (int index = 0; index < count; ++index) {
+  for (int index = 0; index < 3; ++index) {
+    if (!options.runs_resolution(index)) continue;
     ResultRecord record = impact_record(
         "dem_restitution",
         "Normal impact restitution of particle spheres (steel, aluminium, lead; 0.1-5 m/s)", index);
@@ -170,8 +170,8 @@ std::vector<ResultRecord> run_restitution(const Options& options) {
 
 std::vector<ResultRecord> run_contact_time(const Options& options) {
   std::vector<ResultRecord> records;
-  const int count = options.quick ? 1 : 3;
-  for (int index = 0; index < count; ++index) {
+  for (int index = 0; index < 3; ++index) {
+    if (!options.runs_resolution(index)) continue;
     ResultRecord record = impact_record(
         "dem_contact_time", "Elastic (e = 1) Hertz contact time and kinetic energy kept", index);
     const double start = wall_clock();

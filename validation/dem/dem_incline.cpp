@@ -91,8 +91,8 @@ Slide slide(double kinetic, double static_friction, double t_begin, double t_end
 
 std::vector<ResultRecord> run_incline(const Options& options) {
   std::vector<ResultRecord> records;
-  const int count = options.quick ? 1 : 3;
-  for (int index = 0; index < count; ++index) {
+  for (int index = 0; index < 3; ++index) {
+    if (!options.runs_resolution(index)) continue;
     const Block& block = kBlocks[index];
     ResultRecord record;
     record.case_name = "dem_incline";

@@ -68,8 +68,8 @@ Prediction coulomb_theory(double theta, double k, double lever, double mu, doubl
 std::vector<ResultRecord> run_oblique(const Options& options) {
   std::vector<ResultRecord> records;
   const io::MaterialRecord material = alumina_material();
-  const int count = options.quick ? 1 : 3;
-  for (int index = 0; index < count; ++index) {
+  for (int index = 0; index < 3; ++index) {
+    if (!options.runs_resolution(index)) continue;
     ResultRecord record;
     record.case_name = "dem_oblique";
     record.title = "Chung & Ooi (2011) test 4: oblique impact, tangential restitution and spin";

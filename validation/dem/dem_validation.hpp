@@ -13,6 +13,10 @@ struct Options {
   bool quick = false;  // the coarsest resolution only (and buoyancy left out, see dem_buoyancy)
   int threads = 1;
   std::vector<std::string> cases;  // the families to run (empty: all, and the stability map)
+  int resolution = -1;             // only this resolution index (-1: all)
+  bool runs_resolution(int index) const {
+    return (resolution < 0 || index == resolution) && (!quick || index == 0);
+  }
 };
 
 struct Metric {

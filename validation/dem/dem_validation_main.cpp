@@ -3,9 +3,9 @@
 // result record per (case, resolution) into DIR/results/ and the map into DIR/stability/dem.json
 // (validation/README.md). --quick: the coarsest resolution only, buoyancy left out. --case NAME
 // (repeatable): only these families (dem_restitution, dem_contact_time, dem_incline,
-// dem_oblique, buoyancy, stability). Exit status 0 when every headline is within its tolerance
-// (buoyancy's 3 % draft metric is reported but not counted: its 8 % guard is), 1 otherwise, 2 on
-// a usage error.
+// dem_oblique, buoyancy, stability). --resolution I: only the I-th resolution (0: coarsest). Exit
+// status 0 when every headline is within its tolerance (buoyancy's 3 % draft metric is reported but
+// not counted: its 8 % guard is), 1 otherwise, 2 on a usage error.
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -18,7 +18,7 @@ namespace {
 int usage(const char* message) {
   std::fprintf(stderr,
                "%s\nusage: scree-validate-dem --output DIR [--quick] [--threads N] "
-               "[--case NAME ...]\n",
+               "[--case NAME ...] [--resolution I]\n",
                message);
   return 2;
 }
@@ -41,6 +41,11 @@ int main(int argc, char** argv) {
       if (*end != '\0' || threads < 1 || threads > 1024)
         return usage("--threads: a whole number >= 1");
       options.threads = static_cast<int>(threads);
+    } else if (argument == "--resolution" && i + 1 < argc) {
+      char* end = nullptr;
+      const long index = std::strtol(argv[++i], &end, 10);
+      if (*end != '\0' || index < 0 || index > 2) return usage("--resolution: 0, 1 or 2");
+      options.resolution = static_cast<int>(index);
     } else if (argument == "--case" && i + 1 < argc) {
       options.cases.push_back(argv[++i]);
     } else if (argument == "--help" || argument == "-h") {
