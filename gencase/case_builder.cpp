@@ -53,6 +53,9 @@ std::vector<MeshShape> build_mesh_shapes(const CaseDescription& description,
         "without it (configure with -DSCREE_WITH_GEOMETRY=ON) or use <box> elements");
 #endif
   }
+#if defined(SCREE_GENCASE_HAVE_GEOMETRY)
+  release_contested_points(shapes, description, parameters);  // bodies vs walls, bodies
+#endif
   return shapes;
 }
 

@@ -8,6 +8,7 @@
 #include <memory>
 #include <sstream>
 
+#include "gencase/box_shapes.hpp"
 #include "geometry/lattice.hpp"
 #include "geometry/lattice_mass_properties.hpp"
 #include "geometry/mesh_import.hpp"
@@ -184,6 +185,10 @@ void build_section(const MeshDescription& description, const io::CaseParameters&
     solid = select(geometry::FillMode::solid, 0);
     interior_count = solid.interior_count;
     shape.keys = sorted_keys(solid.indices, description);
+    if (is_body) {
+      shape.solid_keys = shape.keys;
+      shape.added_keys = sorted_keys(solid.added_indices, description);
+    }
     if (is_body && description.fill == BodyFill::shell) {
       shape.keys =
           sorted_keys(select(geometry::FillMode::inner_shell, layers).indices, description);
@@ -266,6 +271,10 @@ MeshShape build(const MeshDescription& description, const io::CaseParameters& pa
   } else {
     solid = voxelize(geometry::FillMode::solid, 0);
     shape.keys = sorted_keys(solid.indices, description);
+    if (description.role == ShapeRole::body) {
+      shape.solid_keys = shape.keys;
+      shape.added_keys = sorted_keys(solid.added_indices, description);
+    }
     if (description.role == ShapeRole::body && description.fill == BodyFill::shell) {
       shape.keys =
           sorted_keys(voxelize(geometry::FillMode::inner_shell, layers).indices, description);
@@ -282,7 +291,68 @@ MeshShape build(const MeshDescription& description, const io::CaseParameters& pa
   return shape;
 }
 
+// The lattice positions of sorted keys (2D: y = 0).
+std::vector<Eigen::Vector3d> key_positions(const std::vector<std::uint64_t>& keys, double dp,
+                                           int dimensions) {
+  std::vector<Eigen::Vector3d> positions;
+  positions.reserve(keys.size());
+  for (const std::uint64_t key : keys) {
+    const LatticeIndex index = unpack_lattice_key(key);
+    positions.emplace_back(lattice_coordinate(index[0], dp),
+                           dimensions == 2 ? 0.0 : lattice_coordinate(index[1], dp),
+                           lattice_coordinate(index[2], dp));
+  }
+  return positions;
+}
+
 }  // namespace
+
+void release_contested_points(std::vector<MeshShape>& shapes, const CaseDescription& description,
+                              const io::CaseParameters& parameters) {
+  std::vector<BoxShape> wall_boxes;
+  for (const BoxDescription& box : description.boxes) {
+    if (box.role == ShapeRole::boundary)
+      wall_boxes.push_back(BoxShape::from_description(box, parameters.dp, parameters.dimensions));
+  }
+  for (std::size_t b = 0; b < shapes.size(); ++b) {
+    MeshShape& body = shapes[b];
+    if (!body.body || body.added_keys.empty()) continue;
+    std::vector<std::uint64_t> released;
+    for (const std::uint64_t key : body.added_keys) {
+      const LatticeIndex index = unpack_lattice_key(key);
+      bool contested = false;
+      for (const BoxShape& wall : wall_boxes) contested = contested || wall.contains(index);
+      for (std::size_t o = 0; o < shapes.size() && !contested; ++o) {
+        if (o == b) continue;
+        const MeshShape& other = shapes[o];
+        const ShapeRole role = description.meshes[other.mesh_index].role;
+        if (role == ShapeRole::boundary) {
+          contested = other.contains_key(key);
+        } else if (role == ShapeRole::body) {
+          const bool owns =
+              std::binary_search(other.solid_keys.begin(), other.solid_keys.end(), key);
+          const bool took =
+              std::binary_search(other.added_keys.begin(), other.added_keys.end(), key);
+          contested = owns && (o < b || !took);
+        }
+      }
+      if (contested) released.push_back(key);
+    }
+    if (released.empty()) continue;
+    body.keys = difference(body.keys, released);
+    body.solid_keys = difference(body.solid_keys, released);
+    body.added_keys = difference(body.added_keys, released);
+    const MeshDescription& mesh = description.meshes[body.mesh_index];
+    const std::vector<Eigen::Vector3d> positions =
+        key_positions(body.solid_keys, parameters.dp, parameters.dimensions);
+    if (positions.empty()) continue;  // the builder reports the overlap
+    body.body->solid_point_count = body.solid_keys.size();
+    body.body->particles = to_record(
+        parameters.dimensions == 2
+            ? geometry::section_lattice_mass_properties(positions, parameters.dp, mesh.density)
+            : geometry::lattice_mass_properties(positions, parameters.dp, mesh.density));
+  }
+}
 
 MeshShape build_mesh_shape(const MeshDescription& description, const io::CaseParameters& parameters,
                            std::uint32_t body_index) {

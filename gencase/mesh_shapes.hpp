@@ -57,6 +57,11 @@ struct MeshShape {
   // Bodies only: the repaired, placed surface that was voxelized (world coordinates at t = 0),
   // for <case>/body_surfaces.vtp (body_surfaces.hpp).
   std::shared_ptr<const geometry::Mesh> surface;
+  // Bodies only, sorted lattice keys: every point of the (moment-matched) solid, whose particle
+  // mass properties the body record holds, and those of them that lie outside the surface
+  // (taken by the moment matching, within dp/2 of the surface; moment_matching.hpp).
+  std::vector<std::uint64_t> solid_keys;
+  std::vector<std::uint64_t> added_keys;
 
   bool contains(const LatticeIndex& index) const {
     return std::binary_search(keys.begin(), keys.end(), pack_lattice_key(index));
@@ -71,5 +76,14 @@ struct MeshShape {
 // failed leak guard or points beyond the packable lattice range. `body_index` numbers bodies.
 MeshShape build_mesh_shape(const MeshDescription& mesh, const io::CaseParameters& parameters,
                            std::uint32_t body_index);
+
+// A body's moment matching may take lattice points up to dp/2 outside its surface. Where such a
+// point is also a wall's (a boundary box or boundary mesh of the case) or another body's (a
+// point inside that body's surface, or one an earlier body took), the body gives it up: it
+// leaves the body's points, and the body's particle mass properties are recomputed from the
+// points it keeps. Bodies that touch walls or each other thus never overlap them through the
+// matching. `shapes` are all the case's mesh shapes, in case order.
+void release_contested_points(std::vector<MeshShape>& shapes, const CaseDescription& description,
+                              const io::CaseParameters& parameters);
 
 }  // namespace scree::gencase

@@ -215,6 +215,7 @@ SectionLatticeResult section_lattice_points(const MeshSection& section, double d
   const auto relative = [&](std::int64_t i, std::int64_t k) {
     return Eigen::Vector3d(double(i - reference_i), 0.0, double(k - reference_k));
   };
+  std::vector<LatticeIndex> added;
   if (match_moments) {
     // Bodies: toggle the points within dp/2 of the boundary (moment_matching.hpp).
     MomentSums current;
@@ -238,9 +239,16 @@ SectionLatticeResult section_lattice_points(const MeshSection& section, double d
         moment_matching_toggles(current, target, candidates, candidate_in_body);
     for (std::size_t c = 0; c < candidates.size(); ++c)
       if (toggles[c]) inside[candidate_cells[c]] = !inside[candidate_cells[c]];
+    for (std::size_t c = 0; c < candidates.size(); ++c) {
+      if (!toggles[c] || candidate_in_body[c]) continue;
+      const std::size_t cell = candidate_cells[c];
+      added.push_back({window.i0 + std::int64_t(cell % std::size_t(window.nx)), 0,
+                       window.k0 + std::int64_t(cell / std::size_t(window.nx))});
+    }
   }
 
   SectionLatticeResult result;
+  result.added_indices = std::move(added);
   double count = 0.0, first_x = 0.0, first_z = 0.0, xx = 0.0, zz = 0.0, xz = 0.0;
   const double shell = layers * dp;
   for (std::int64_t k = window.k0; k < window.k0 + window.nz; ++k) {

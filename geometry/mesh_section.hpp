@@ -68,9 +68,10 @@ bool section_contains(const MeshSection& section, const Eigen::Vector2d& point);
 double section_distance(const MeshSection& section, const Eigen::Vector2d& point);
 
 struct SectionLatticeResult {
-  std::vector<LatticeIndex> indices;       ///< (i, 0, k), selected points
-  std::vector<Eigen::Vector3d> positions;  ///< ((i + 1/2) dp, 0, (k + 1/2) dp), same order
-  std::size_t interior_count = 0;          ///< points inside the section (all modes)
+  std::vector<LatticeIndex> indices;        ///< (i, 0, k), selected points
+  std::vector<Eigen::Vector3d> positions;   ///< ((i + 1/2) dp, 0, (k + 1/2) dp), same order
+  std::size_t interior_count = 0;           ///< points inside the section (all modes)
+  std::vector<LatticeIndex> added_indices;  ///< match_moments: outside points the body took
   /// Mass properties per unit depth of every inside point at unit density (point masses dp²),
   /// for solid and inner_shell modes; zero for outer_shell (walls).
   MassProperties solid_properties;

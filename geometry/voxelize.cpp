@@ -227,6 +227,7 @@ VoxelizeResult voxelize_mesh(const Mesh& mesh, const Lattice& lattice,
     }
     std::sort(removed.begin(), removed.end());
     result.points_added = added.size();
+    result.added_indices = added;
     result.points_removed = removed.size();
     if (options.mode == FillMode::solid && !removed.empty()) {
       std::size_t kept = 0;

@@ -57,11 +57,12 @@ struct VoxelizeOptions {
 };
 
 struct VoxelizeResult {
-  std::vector<LatticeIndex> indices;       ///< selected lattice points
-  std::vector<Eigen::Vector3d> positions;  ///< origin + (index + 0.5) dp, same order
-  std::size_t interior_count = 0;          ///< points inside the surface (all modes)
-  std::size_t points_added = 0;            ///< match_moments: outside points taken into the solid
-  std::size_t points_removed = 0;          ///< match_moments: inside points left out of the solid
+  std::vector<LatticeIndex> indices;        ///< selected lattice points
+  std::vector<Eigen::Vector3d> positions;   ///< origin + (index + 0.5) dp, same order
+  std::size_t interior_count = 0;           ///< points inside the surface (all modes)
+  std::size_t points_added = 0;             ///< match_moments: outside points taken into the solid
+  std::size_t points_removed = 0;           ///< match_moments: inside points left out of the solid
+  std::vector<LatticeIndex> added_indices;  ///< match_moments: those outside points
   /// Mass properties of the full solid's particles (all interior points, for solid and
   /// inner_shell modes; left zero for outer_shell, i.e. walls), at unit density: point masses
   /// dp³, as lattice_mass_properties gives for the solid fill. Scale with with_density().

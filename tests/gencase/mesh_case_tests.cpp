@@ -493,6 +493,48 @@ TEST_CASE("mesh attributes are checked", "[gencase][mesh][errors]") {
   reader_error(R"(role="boundary" file="a.stl" units="m" colour="red")", "unknown attribute");
 }
 
+TEST_CASE("touching bodies give up the points their moment matching took from each other",
+          "[gencase][mesh][body]") {
+  // Two 0.35 m cubes 1 mm apart, and a floor right under the lower one (dp = 0.1): each cube's
+  // matching may take points up to dp/2 outside its surface, which the other cube or the floor
+  // holds; the case builds without overlaps and each record is that of the points it keeps.
+  const std::string lower =
+      write_mesh("lower_cube.stl", scree::geometry::make_box(Eigen::Vector3d(0.52, 0.52, 0.0),
+                                                             Eigen::Vector3d(0.87, 0.87, 0.35)));
+  const std::string upper =
+      write_mesh("upper_cube.stl", scree::geometry::make_box(Eigen::Vector3d(0.52, 0.52, 0.351),
+                                                             Eigen::Vector3d(0.87, 0.87, 0.701)));
+  const GeneratedCase generated =
+      generate(parts_3d({R"(<box role="boundary" min="0 0 0" max="2 2 2" open="top" layers="2"/>)",
+                         R"(<box role="fluid" min="0 0 0" max="0.4 2 0.5"/>)",
+                         mesh_element("role=\"body\" name=\"lower\" file=\"" + lower +
+                                      "\" units=\"m\" material=\"granite\" density=\"2650\""),
+                         mesh_element("role=\"body\" name=\"upper\" file=\"" + upper +
+                                      "\" units=\"m\" material=\"granite\" density=\"2650\"")}));
+  REQUIRE(generated.data.bodies);
+  REQUIRE(generated.data.bodies->bodies.size() == 2);
+  const auto positions = positions_of(generated);
+  const auto kinds = kinds_of(generated);
+  std::array<std::uint64_t, 2> counts = {0, 0};
+  std::array<Eigen::Vector3d, 2> sums = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  std::set<std::array<double, 3>> seen;
+  for (std::size_t i = 0; i < kinds.size(); ++i) {
+    REQUIRE(seen.insert({positions[i][0], positions[i][1], positions[i][2]}).second);
+    if (scree::particle_type(kinds[i]) != scree::ParticleType::body) continue;
+    const std::uint32_t b = scree::particle_body_index(kinds[i]);
+    ++counts[b];
+    sums[b] += Eigen::Vector3d(positions[i][0], positions[i][1], positions[i][2]);
+  }
+  for (int b = 0; b < 2; ++b) {
+    const scree::io::BodyRecord& body = generated.data.bodies->bodies[b];
+    CHECK(body.particle_count == counts[b]);
+    CHECK(body.solid_point_count == counts[b]);
+    CHECK(body.particles.mass == Approx(double(counts[b]) * 2650 * 0.001).epsilon(1e-12));
+    for (int axis = 0; axis < 3; ++axis)
+      CHECK(body.particles.centre[axis] == Approx(sums[b][axis] / double(counts[b])));
+  }
+}
+
 TEST_CASE("2D cases: a box mesh gives the particles of the equivalent 2D box",
           "[gencase][mesh][2d]") {
   // The box spans y in [-0.5, 0.5]: its section by y = 0 is the rectangle [0, 1] x [0, 0.6].
