@@ -590,6 +590,13 @@ void read_execution(const XMLElement& element, CaseDescription& description) {
   if (const auto substeps = a.integer("RigidSubstepsMax")) p.rigid_substeps_max = *substeps;
   require(p.rigid_substeps_max >= 1, a,
           "RigidSubstepsMax must be at least 1 (1: the contact time step bounds the fluid's)");
+  p.shifting = a.choice("Shifting", {"none", "nobound", "full"}).value_or(p.shifting);
+  p.shift_coefficient = a.number("ShiftCoef", p.shift_coefficient);
+  require(p.shift_coefficient <= 0, a, "ShiftCoef must not be positive (-2 is usual)");
+  p.shift_free_surface_threshold =
+      a.number("ShiftTFS", p.dimensions == 2 ? 1.5 : 2.75);  // DualSPHysics's usual values
+  require(p.shift_free_surface_threshold >= 0 && p.shift_free_surface_threshold < p.dimensions, a,
+          "ShiftTFS must be in [0, dimensions) (1.5 in 2D, 2.75 in 3D; 0: no free-surface test)");
   a.finish();
   require_no_children(element, description.source_file);
 }

@@ -102,6 +102,16 @@ SolverSettings make_solver_settings(const io::CaseParameters& p) {
   diffusion.coefficient =
       static_cast<float>(2.0 * p.density_diffusion_value * p.smoothing_length * p.speed_of_sound);
   diffusion.gravity = model.gravity;
+  ShiftingModel& shifting = model.shifting;
+  shifting.mode = p.shifting == "full"      ? ShiftingMode::full
+                  : p.shifting == "nobound" ? ShiftingMode::nobound
+                                            : ShiftingMode::none;
+  shifting.coefficient = static_cast<float>(p.shift_coefficient);
+  const double default_threshold = p.dimensions == 2 ? 1.5 : 2.75;
+  shifting.free_surface_threshold = static_cast<float>(
+      p.shift_free_surface_threshold < 0 ? default_threshold : p.shift_free_surface_threshold);
+  shifting.interior_divergence = static_cast<float>(p.dimensions);
+  shifting.maximum_distance = static_cast<float>(0.1 * p.dp);
 
   settings.grid = make_cell_grid(p, 2.0 * p.smoothing_length);
   return settings;

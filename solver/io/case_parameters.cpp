@@ -56,6 +56,9 @@ void visit_parameters(Parameters& p, Visitor&& visit) {
   visit("CellDivisions", p.cell_divisions);
   visit("RigidAlgorithm", p.rigid_algorithm);
   visit("RigidSubstepsMax", p.rigid_substeps_max);
+  visit("Shifting", p.shifting);
+  visit("ShiftCoef", p.shift_coefficient);
+  visit("ShiftTFS", p.shift_free_surface_threshold);
   visit("fluid_count", p.fluid_count);
   visit("boundary_count", p.boundary_count);
 }
@@ -157,6 +160,17 @@ void validate_case_parameters(const CaseParameters& p, const std::string& source
   if (p.rigid_algorithm != "fixed" && p.rigid_algorithm != "sph" && p.rigid_algorithm != "dem")
     fail("RigidAlgorithm '" + p.rigid_algorithm + "' is not fixed, sph or dem");
   if (p.rigid_substeps_max < 1) fail("RigidSubstepsMax must be at least 1 (1: no sub-steps)");
+  if (p.shifting != "none" && p.shifting != "nobound" && p.shifting != "full")
+    fail("Shifting '" + p.shifting + "' is not none, nobound or full");
+  if (!(p.shift_coefficient <= 0))
+    fail(
+        "ShiftCoef must not be positive (-2 is usual: the particles move down the "
+        "concentration gradient)");
+  if (!(p.shift_free_surface_threshold < p.dimensions))
+    fail(
+        "ShiftTFS must be below the number of dimensions (1.5 in 2D and 2.75 in 3D are usual; 0: "
+        "no "
+        "free-surface detection; negative: those defaults)");
 }
 
 void write_case_parameters(const std::string& path, const CaseParameters& parameters) {

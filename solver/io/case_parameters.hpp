@@ -57,6 +57,13 @@ struct CaseParameters {
   // fluid step at most (1: the contact time step joins the fluid's dt; solver/bodies/README.md).
   std::string rigid_algorithm = "dem";
   int rigid_substeps_max = 200;
+  // Particle shifting (Lind et al. 2012; DualSPHysics names; solver/physics/sph/shifting.hpp):
+  // Shifting none | nobound (no shift next to walls) | full; ShiftCoef (negative, DualSPHysics's
+  // sign: delta r = ShiftCoef h |u| dt grad C); ShiftTFS, the free-surface threshold on div r
+  // (negative: 1.5 in 2D, 2.75 in 3D; 0: no free-surface detection).
+  std::string shifting = "none";
+  double shift_coefficient = -2.0;
+  double shift_free_surface_threshold = -1.0;
 
   std::uint64_t fluid_count = 0;
   std::uint64_t boundary_count = 0;

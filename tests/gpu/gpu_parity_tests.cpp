@@ -11,6 +11,7 @@
 #include "gpu_test_support.hpp"
 #include "solver/app/state_frames.hpp"
 #include "solver/backend/cuda/cuda_backend.hpp"
+#include "solver/physics/particle_kind.hpp"
 
 using namespace scree;
 using namespace scree::gpu_testing;
@@ -19,15 +20,15 @@ namespace {
 
 constexpr int kParitySteps = 50;
 
-void check_parity(const std::string& label, const io::CaseData& data, int steps) {
-  const SolverSettings settings = make_solver_settings(data.parameters);
-  const ParticleState initial = state_from_frame(data.particles);
+void check_parity(const std::string& label, const io::CaseParameters& parameters,
+                  const ParticleState& initial, int steps) {
+  const SolverSettings settings = make_solver_settings(parameters);
   auto cpu = make_openmp_backend(settings);
   auto gpu = make_cuda_backend(settings);
   const RunRecord cpu_run = run_steps(*cpu, initial, steps);
   const RunRecord gpu_run = run_steps(*gpu, initial, steps);
   const StateDifference difference = compare_states(cpu_run.final_state, gpu_run.final_state);
-  const double dp = data.parameters.dp;
+  const double dp = parameters.dp;
   double time_step_difference = 0.0;
   for (std::size_t k = 0; k < std::min(cpu_run.time_steps.size(), gpu_run.time_steps.size()); ++k)
     time_step_difference =
@@ -55,6 +56,10 @@ void check_parity(const std::string& label, const io::CaseData& data, int steps)
   CHECK(moved.maximum_velocity > 1e-3);
 }
 
+void check_parity(const std::string& label, const io::CaseData& data, int steps) {
+  check_parity(label, data.parameters, state_from_frame(data.particles), steps);
+}
+
 // A small closed box of fluid (8000 particles) for the lost-particle and NaN rules.
 struct SmallCase {
   io::CaseParameters parameters = testing::box_parameters(3, 0.1, 0.005, false);
@@ -78,6 +83,43 @@ TEST_CASE("GPU parity: 2D hydrostatic tank, 50 steps (symplectic and Verlet)", "
   data.parameters.step_algorithm = "verlet";
   data.parameters.verlet_steps = 40;
   check_parity("hydrostatic2d verlet", data, kParitySteps);
+}
+
+// Particle shifting (ShiftCoef -2, ShiftTFS 1.5): the 2D hydrostatic tank (walls and a free
+// surface; its fluid stirred by a random velocity of 0.05 m/s so that the shift, proportional to
+// |u|, acts) with Shifting full (symplectic and Verlet) and nobound, and a periodic box of fluid
+// (no walls) with random velocities. Both scenes exist without gencase (SCREE_GPU_CASES holds
+// hydrostatic2d).
+TEST_CASE("GPU parity: particle shifting, 50 steps", "[gpu][parity]") {
+  if (skip_without_gpu("GPU parity: particle shifting")) return;
+  const io::CaseData tank = load_shipped_case("hydrostatic2d", 0.0);
+  ParticleState stirred = state_from_frame(tank.particles);
+  std::uint64_t random_state = 3;
+  auto random_speed = [&] {
+    return static_cast<float>(0.05 * (2.0 * testing::uniform_number(random_state) - 1.0));
+  };
+  for (std::size_t i = 0; i < stirred.size(); ++i) {
+    if (!is_fluid(stirred.kind[i])) continue;
+    stirred.velocity[i].x = random_speed();
+    stirred.velocity[i].z = random_speed();
+  }
+  io::CaseParameters parameters = tank.parameters;
+  parameters.shifting = "full";
+  check_parity("hydrostatic2d shifting full, symplectic", parameters, stirred, kParitySteps);
+  parameters.step_algorithm = "verlet";
+  parameters.verlet_steps = 40;
+  check_parity("hydrostatic2d shifting full, verlet", parameters, stirred, kParitySteps);
+  parameters.step_algorithm = "symplectic";
+  parameters.shifting = "nobound";
+  check_parity("hydrostatic2d shifting nobound", parameters, stirred, kParitySteps);
+
+  io::CaseParameters box = testing::box_parameters(2, 0.2, 0.005, true);
+  box.shifting = "full";
+  box.viscosity_treatment = "laminar";
+  box.viscosity = 1e-3;
+  box.density_diffusion = "molteni";
+  check_parity("periodic box shifting full", box, testing::lattice_fluid(box, 0.3, 9),
+               kParitySteps);
 }
 
 TEST_CASE("GPU parity: the same particles are lost, for the same reasons", "[gpu][parity]") {

@@ -6,6 +6,9 @@
 //   4. symplectic: predictor, then the half-step rates fused with the corrector and the particle
 //      checks; Verlet: the update fused with the checks;
 //   5. the step's counters read back; lost particles and NaN reported as the CPU backend does.
+// Particle shifting (Shifting nobound or full) needs no memory of its own: the symplectic
+// corrector kernel computes and applies the shift in its pass; for Verlet the rates pass writes
+// the shift velocities into the second position buffer, free between the sort and the update.
 // Memory per particle (symplectic): two state buffers of double3 position + float4 velocity/
 // density (80 B; the second one is the sort target, the rates buffer and the half step in turn),
 // kind and id (8 B), four 32-bit sort arrays (16 B; two of them are the kind/id sort targets),
@@ -331,10 +334,18 @@ class CudaBackend final : public Backend {
     }
     const CellNeighbourWalker walker{settings_.grid, cell_begin_.data()};
     const unsigned int blocks = cuda::block_count(count_);
-    // Rates of the start state into the second state buffer (free until the predictor).
-    cuda::rates_kernel<<<blocks, cuda::kBlockSize>>>(
-        view(position_, velocity_density_), walker, model, kernel, count_,
-        other_velocity_density_.data(), counters_.data());
+    const bool shifting = model.shifting.mode != ShiftingMode::none;
+    // Rates of the start state into the second state buffer (free until the predictor); with
+    // Verlet and shifting, the shift velocities into the second position buffer.
+    if (shifting && verlet()) {
+      cuda::rates_kernel<Kernel, true><<<blocks, cuda::kBlockSize>>>(
+          view(position_, velocity_density_), walker, model, kernel, count_,
+          other_velocity_density_.data(), counters_.data(), other_position_.data());
+    } else {
+      cuda::rates_kernel<<<blocks, cuda::kBlockSize>>>(
+          view(position_, velocity_density_), walker, model, kernel, count_,
+          other_velocity_density_.data(), counters_.data());
+    }
     SCREE_CUDA_CHECK_LAUNCH("rates_kernel");
     cuda::StepCounters maxima{};
     download(&maxima, counters_.data(), 1);
@@ -348,18 +359,31 @@ class CudaBackend final : public Backend {
           other_position_.data(), other_velocity_density_.data());
       SCREE_CUDA_CHECK_LAUNCH("symplectic_predictor_kernel");
       timer_.mark("predictor");
-      cuda::corrector_kernel<<<blocks, cuda::kBlockSize>>>(
-          view(other_position_, other_velocity_density_), walker, model, kernel, count_, dt,
-          limits_, position_.data(), velocity_density_.data(), flags_.data(), counters_.data());
+      if (shifting) {
+        cuda::corrector_kernel<Kernel, false, true><<<blocks, cuda::kBlockSize>>>(
+            view(other_position_, other_velocity_density_), walker, model, kernel, count_, dt,
+            limits_, position_.data(), velocity_density_.data(), flags_.data(), counters_.data());
+      } else {
+        cuda::corrector_kernel<<<blocks, cuda::kBlockSize>>>(
+            view(other_position_, other_velocity_density_), walker, model, kernel, count_, dt,
+            limits_, position_.data(), velocity_density_.data(), flags_.data(), counters_.data());
+      }
       SCREE_CUDA_CHECK_LAUNCH("corrector_kernel");
       timer_.mark("rates+corrector");
     } else {
       const bool decoupling =
           (step_index + 1) % static_cast<std::uint64_t>(settings_.verlet_steps) == 0;
-      cuda::verlet_kernel<<<blocks, cuda::kBlockSize>>>(
-          other_velocity_density_.data(), kind_.data(), count_, dt, decoupling, rho0, limits_,
-          position_.data(), velocity_density_.data(), previous_.data(), flags_.data(),
-          counters_.data());
+      if (shifting) {
+        cuda::verlet_kernel<true><<<blocks, cuda::kBlockSize>>>(
+            other_velocity_density_.data(), kind_.data(), count_, dt, decoupling, rho0, limits_,
+            position_.data(), velocity_density_.data(), previous_.data(), flags_.data(),
+            counters_.data(), model.shifting, other_position_.data());
+      } else {
+        cuda::verlet_kernel<<<blocks, cuda::kBlockSize>>>(
+            other_velocity_density_.data(), kind_.data(), count_, dt, decoupling, rho0, limits_,
+            position_.data(), velocity_density_.data(), previous_.data(), flags_.data(),
+            counters_.data());
+      }
       SCREE_CUDA_CHECK_LAUNCH("verlet_kernel");
       timer_.mark("verlet");
     }
@@ -417,10 +441,17 @@ class CudaBackend final : public Backend {
     bodies_.place(Pose::half, kind_.data(), limits_, false, other_position_.data(),
                   other_velocity_density_.data(), flags_.data(), counters_.data());
     timer_.mark("predictor");
-    cuda::corrector_kernel<Kernel, true><<<blocks, cuda::kBlockSize>>>(
-        view(other_position_, other_velocity_density_), walker, model, kernel, count_, dt, limits_,
-        position_.data(), velocity_density_.data(), flags_.data(), counters_.data(),
-        bodies_.coupling(body_particle_mass));
+    if (model.shifting.mode != ShiftingMode::none) {
+      cuda::corrector_kernel<Kernel, true, true><<<blocks, cuda::kBlockSize>>>(
+          view(other_position_, other_velocity_density_), walker, model, kernel, count_, dt,
+          limits_, position_.data(), velocity_density_.data(), flags_.data(), counters_.data(),
+          bodies_.coupling(body_particle_mass));
+    } else {
+      cuda::corrector_kernel<Kernel, true><<<blocks, cuda::kBlockSize>>>(
+          view(other_position_, other_velocity_density_), walker, model, kernel, count_, dt,
+          limits_, position_.data(), velocity_density_.data(), flags_.data(), counters_.data(),
+          bodies_.coupling(body_particle_mass));
+    }
     SCREE_CUDA_CHECK_LAUNCH("corrector_kernel");
     // The half state's count pass (as the CPU's compute_rates opens with it); with one sub-step
     // its contacts are the step's (the DEM reads the half state, which the corrector left

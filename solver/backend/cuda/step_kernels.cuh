@@ -111,19 +111,28 @@ __device__ __forceinline__ void reduce_time_step_inputs(float force, float visco
 }
 
 // Interaction pass at the start of a step: rates[a] = (dv_a/dt, drho_a/dt), plus the maxima that
-// set dt (CPU: OpenmpBackend::compute_rates).
-template <class Kernel>
+// set dt (CPU: OpenmpBackend::compute_rates). With kShifting (Verlet's pass) it also writes the
+// shift velocity s_a of each particle (shifting_velocity; zero for solids) to shift_velocities.
+template <class Kernel, bool kShifting = false>
 __global__ void __launch_bounds__(kBlockSize)
     rates_kernel(DeviceParticleView particles, CellNeighbourWalker walker, FluidModel model,
                  Kernel kernel, std::uint32_t count, float4* __restrict__ rates,
-                 StepCounters* counters) {
+                 StepCounters* counters, Vector3d* __restrict__ shift_velocities = nullptr) {
   const std::uint32_t a = blockIdx.x * blockDim.x + threadIdx.x;
   float force = 0.0f;
   float viscous_rate = 0.0f;
   if (a < count) {
-    const ParticleRates result = compute_fluid_rates(a, particles, walker, model, kernel);
+    const ParticleRates result =
+        compute_fluid_rates<kShifting>(a, particles, walker, model, kernel);
     rates[a] = make_float4(result.acceleration.x, result.acceleration.y, result.acceleration.z,
                            result.density_rate);
+    if constexpr (kShifting) {
+      const Vector3f shift_velocity =
+          is_fluid(particles.kind(a)) ? shifting_velocity(model.shifting, model.smoothing_length,
+                                                          result.shifting, particles.velocity(a))
+                                      : Vector3f{0.0f, 0.0f, 0.0f};
+      shift_velocities[a] = to_double(shift_velocity);  // exact; read back as float
+    }
     // Only fluid accelerations bound dt: a body particle's is the fluid's pull on it (its body
     // moves it), a wall's is zero (as OpenmpBackend::compute_rates).
     force = is_fluid(particles.kind(a)) ? norm(result.acceleration) : 0.0f;
@@ -175,7 +184,9 @@ struct BodyCoupling {
 // reads the half-step state of its neighbours and writes only its own end state into the start
 // buffer, which no other thread reads in this pass. With moving bodies (kBodies), a body
 // particle leaves its fluid force per member instead and is checked where its body places it.
-template <class Kernel, bool kBodies = false>
+// With kShifting a fluid particle's end position gets its shift (shifting.hpp; |u| at the half
+// step, as OpenmpBackend::step_symplectic).
+template <class Kernel, bool kBodies = false, bool kShifting = false>
 __global__ void __launch_bounds__(kBlockSize)
     corrector_kernel(DeviceParticleView half_particles, CellNeighbourWalker walker,
                      FluidModel model, Kernel kernel, std::uint32_t count, double dt,
@@ -184,11 +195,19 @@ __global__ void __launch_bounds__(kBlockSize)
                      StepCounters* counters, BodyCoupling coupling = {}) {
   const std::uint32_t a = blockIdx.x * blockDim.x + threadIdx.x;
   if (a >= count) return;
-  const ParticleRates rates = compute_fluid_rates(a, half_particles, walker, model, kernel);
+  const ParticleRates rates =
+      compute_fluid_rates<kShifting>(a, half_particles, walker, model, kernel);
   const std::uint32_t kind = half_particles.kind(a);
   ParticleSnapshot end = symplectic_corrector(
       load_snapshot(positions, velocity_density, a), half_particles.density(a), rates.acceleration,
       rates.density_rate, dt, is_fluid(kind), model.equation_of_state.reference_density);
+  if constexpr (kShifting) {
+    if (is_fluid(kind)) {
+      const Vector3f shift_velocity = shifting_velocity(model.shifting, model.smoothing_length,
+                                                        rates.shifting, half_particles.velocity(a));
+      end.position += shifting_displacement(model.shifting, shift_velocity, dt);
+    }
+  }
   if constexpr (kBodies) {
     if (particle_type(kind) == ParticleType::body) {
       const std::uint32_t member = half_particles.id(a) - coupling.first_member_id;
@@ -205,13 +224,17 @@ __global__ void __launch_bounds__(kBlockSize)
 }
 
 // Verlet update and particle checks; `rates` from rates_kernel, `previous` holds (v, rho)^{n-1}
-// and receives (v, rho)^n.
+// and receives (v, rho)^n. With kShifting a fluid particle's new position gets its shift from the
+// shift velocities rates_kernel wrote.
+template <bool kShifting = false>
 __global__ void verlet_kernel(const float4* __restrict__ rates, const std::uint32_t* kinds,
                               std::uint32_t count, double dt, bool decoupling,
                               float reference_density, ParticleLimits limits,
                               Vector3d* __restrict__ positions,
                               float4* __restrict__ velocity_density, float4* __restrict__ previous,
-                              std::uint8_t* __restrict__ flags, StepCounters* counters) {
+                              std::uint8_t* __restrict__ flags, StepCounters* counters,
+                              ShiftingModel shifting = {},
+                              const Vector3d* __restrict__ shift_velocities = nullptr) {
   const std::uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i >= count) return;
   const ParticleSnapshot current = load_snapshot(positions, velocity_density, i);
@@ -221,6 +244,10 @@ __global__ void verlet_kernel(const float4* __restrict__ rates, const std::uint3
   ParticleSnapshot next =
       verlet_update(current, {before.x, before.y, before.z}, before.w, {rate.x, rate.y, rate.z},
                     rate.w, dt, decoupling, is_fluid(kind), reference_density);
+  if constexpr (kShifting) {
+    if (is_fluid(kind))
+      next.position += shifting_displacement(shifting, to_float(shift_velocities[i]), dt);
+  }
   previous[i] =
       make_float4(current.velocity.x, current.velocity.y, current.velocity.z, current.density);
   const ParticleStatus status =

@@ -1,9 +1,12 @@
 // The CPU backend: OpenMP loops around the shared HOSTDEVICE physics (compute_fluid_rates and the
-// integrator updates). Particles are re-sorted by cell once per step.
+// integrator updates). Particles are re-sorted by cell once per step. With particle shifting
+// (shifting.hpp) the pass before the position update (symplectic: the half-step pass; Verlet:
+// the step's only pass) also sums grad C and div r, and the update adds the shift.
 #include <omp.h>
 
 #include <cmath>
 #include <stdexcept>
+#include <type_traits>
 
 #include "solver/backend/backend.hpp"
 #include "solver/backend/openmp/openmp_rigid_bodies.hpp"
@@ -95,7 +98,8 @@ class OpenmpBackend final : public Backend {
     // id, kind, position, velocity, density, pressure, start state, rates, cell, permutation.
     double bytes = 4 + 4 + 24 + 12 + 4 + 4 + (24 + 12 + 4) + (12 + 4 + 4) + 4 + 4 + 1;
     if (settings_.step_algorithm == StepAlgorithm::verlet) bytes += 16;
-    return bytes * 2.0;  // reorder scratch doubles the peak
+    const double shift_bytes = shifting() ? 12 : 0;  // shift velocity (not reordered)
+    return bytes * 2.0 + shift_bytes;                // reorder scratch doubles the peak
   }
 
   StepReport step(double time, std::uint64_t step_index) override {
@@ -143,15 +147,22 @@ class OpenmpBackend final : public Backend {
     }
   }
 
+  bool shifting() const {
+    return settings_.model.shifting.mode != ShiftingMode::none;
+  }
+
   // Pressure from the equation of state, then the interaction pass (SPH for every particle, and
   // for body particles the DEM contacts too: `spring_dt` and `commit_dt` as in
-  // compute_dem_contacts); returns the dt constraints.
+  // compute_dem_contacts); returns the dt constraints. With `with_shifting` the pass also leaves
+  // each fluid particle's shift velocity (shifting_velocity at the pass's velocity) in
+  // shift_velocity_ (zero for solids).
   PassLimits compute_rates(const FluidModel& model, float spring_dt = 0.0f, float commit_dt = -1.0f,
-                           StepReport* report = nullptr) {
+                           StepReport* report = nullptr, bool with_shifting = false) {
     const std::size_t count = state_.size();
     pressure_term_.resize(count);
     acceleration_.resize(count);
     density_rate_.resize(count);
+    if (with_shifting) shift_velocity_.resize(count);
     const std::int64_t n = static_cast<std::int64_t>(count);
 #pragma omp parallel for schedule(static)
     for (std::int64_t i = 0; i < n; ++i) {
@@ -175,18 +186,26 @@ class OpenmpBackend final : public Backend {
     // Dynamic chunks: cost per particle varies (a dry wall particle is far cheaper than a fluid
     // one), and cell-sorted order clusters them; each particle is summed by one thread, so the
     // results do not depend on the schedule.
-    auto run = [&](const auto& kernel) {
+    auto run = [&](const auto& kernel, auto shifting_switch) {
+      constexpr bool kShifting = decltype(shifting_switch)::value;
 #pragma omp parallel for schedule(dynamic, 256) \
     reduction(max : maximum_force, maximum_viscous_rate) reduction(min : contact_time_step) \
     reduction(+ : overflow)
       for (std::int64_t i = 0; i < n; ++i) {
         const ParticleType type = particle_type(state_.kind[i]);
-        ParticleRates rates{{0.0f, 0.0f, 0.0f}, 0.0f, 0.0f};
+        ParticleRates rates{{0.0f, 0.0f, 0.0f}, 0.0f, 0.0f, {}};
         // A solid particle with no fluid in the cells around it has zero SPH rates (solids see
         // only fluid): skip the walk.
         if (type == ParticleType::fluid ||
             any_flagged_cell_around(settings_.grid, state_.position[i], cell_has_fluid_.data())) {
-          rates = compute_fluid_rates(static_cast<std::uint32_t>(i), view, walker, model, kernel);
+          rates = compute_fluid_rates<kShifting>(static_cast<std::uint32_t>(i), view, walker, model,
+                                                 kernel);
+        }
+        if constexpr (kShifting) {
+          shift_velocity_[i] = type == ParticleType::fluid
+                                   ? shifting_velocity(model.shifting, model.smoothing_length,
+                                                       rates.shifting, state_.velocity[i])
+                                   : Vector3f{0.0f, 0.0f, 0.0f};
         }
         density_rate_[i] = rates.density_rate;
         if (rates.maximum_viscous_rate > maximum_viscous_rate)
@@ -212,10 +231,17 @@ class OpenmpBackend final : public Backend {
       }
     };
     const auto h = static_cast<float>(settings_.smoothing_length);
+    auto run_kernel = [&](const auto& kernel) {
+      if (with_shifting) {
+        run(kernel, std::true_type{});
+      } else {
+        run(kernel, std::false_type{});
+      }
+    };
     if (settings_.kernel == KernelType::wendland_c2) {
-      run(WendlandC2Kernel::make(h, settings_.dimensions));
+      run_kernel(WendlandC2Kernel::make(h, settings_.dimensions));
     } else {
-      run(CubicSplineKernel::make(h, settings_.dimensions));
+      run_kernel(CubicSplineKernel::make(h, settings_.dimensions));
     }
     if (report) report->contact_overflow += overflow;
     return {{maximum_force, maximum_viscous_rate}, contact_time_step};
@@ -263,7 +289,8 @@ class OpenmpBackend final : public Backend {
     // With one sub-step the half-state pass's contacts are the step's; otherwise the sub-steps
     // advance the springs.
     const float commit_dt = contacts && substeps == 1 ? static_cast<float>(dt) : -1.0f;
-    compute_rates(model, static_cast<float>(0.5 * dt), commit_dt, &report);
+    const bool with_shifting = shifting();
+    compute_rates(model, static_cast<float>(0.5 * dt), commit_dt, &report, with_shifting);
     if (moving_bodies) {
       bodies_.sum_loads(body_half, true, contacts && substeps == 1, fluid_loads, contact_loads);
       if (!contacts) contact_loads.assign(bodies_.body_count(), BodyLoad{});
@@ -274,6 +301,8 @@ class OpenmpBackend final : public Backend {
           {start_position_[i], start_velocity_[i], start_density_[i]}, state_.density[i],
           acceleration_[i], density_rate_[i], dt, is_fluid(state_.kind[i]), rho0);
       state_.position[i] = end.position;
+      if (with_shifting && is_fluid(state_.kind[i]))
+        state_.position[i] += shifting_displacement(model.shifting, shift_velocity_[i], dt);
       state_.velocity[i] = end.velocity;
       state_.density[i] = end.density;
     }
@@ -358,7 +387,9 @@ class OpenmpBackend final : public Backend {
   void step_verlet(const FluidModel& model, double time, std::uint64_t step_index,
                    StepReport& report) {
     const std::int64_t n = static_cast<std::int64_t>(state_.size());
-    const double dt = choose_time_step(settings_, compute_rates(model).fluid, time, report);
+    const bool with_shifting = shifting();
+    const double dt = choose_time_step(
+        settings_, compute_rates(model, 0.0f, -1.0f, nullptr, with_shifting).fluid, time, report);
     const float rho0 = model.equation_of_state.reference_density;
     const bool decoupling =
         (step_index + 1) % static_cast<std::uint64_t>(settings_.verlet_steps) == 0;
@@ -371,6 +402,8 @@ class OpenmpBackend final : public Backend {
       state_.previous_velocity[i] = current.velocity;
       state_.previous_density[i] = current.density;
       state_.position[i] = next.position;
+      if (with_shifting && is_fluid(state_.kind[i]))
+        state_.position[i] += shifting_displacement(model.shifting, shift_velocity_[i], dt);
       state_.velocity[i] = next.velocity;
       state_.density[i] = next.density;
     }
@@ -419,6 +452,7 @@ class OpenmpBackend final : public Backend {
   std::vector<float> pressure_term_;  // P / rho^2 per particle, for the momentum equation
   std::vector<Vector3f> acceleration_;
   std::vector<float> density_rate_;
+  std::vector<Vector3f> shift_velocity_;  // particle shifting: s_a of the last pass (m/s)
   std::vector<Vector3d> start_position_;
   std::vector<Vector3f> start_velocity_;
   std::vector<float> start_density_;

@@ -4,6 +4,7 @@
 
 #include "solver/physics/eos/tait.hpp"
 #include "solver/physics/sph/density_diffusion.hpp"
+#include "solver/physics/sph/shifting.hpp"
 #include "solver/physics/vector3.hpp"
 
 namespace scree {
@@ -13,6 +14,7 @@ enum class ViscosityTreatment : int { artificial = 0, laminar = 1 };
 struct FluidModel {
   TaitEquationOfState equation_of_state;
   DensityDiffusionModel density_diffusion;
+  ShiftingModel shifting;  // applied by the integrators after the position update
   ViscosityTreatment viscosity_treatment = ViscosityTreatment::artificial;
   float viscosity = 0.01f;                 // alpha (artificial) or nu0 in m^2/s (laminar)
   float viscosity_boundary_factor = 1.0f;  // ViscoBoundFactor: scales fluid-wall viscosity

@@ -16,6 +16,9 @@
 // equal and opposite to what its neighbours feel (Monaghan et al. 2003; Canelas et al. 2016).
 // Density diffusion acts between fluid particles and across the fluid-body interface (the seed's
 // "delta terms"), not across DBC walls (see below).
+// With kShifting the same walk also sums, for fluid particles, the particle-shifting terms
+// grad C and div r (shifting.hpp) over fluid, wall and body neighbours; without it they are not
+// computed and the other sums are unchanged.
 #pragma once
 
 #include <cstdint>
@@ -33,12 +36,13 @@ struct ParticleRates {
   Vector3f acceleration;       // dv/dt: fluid with gravity; body from the fluid only; walls 0
   float density_rate;          // drho/dt
   float maximum_viscous_rate;  // max_b |h v_ab . r_ab / (r^2 + eta^2)|, for the CFL constraint
+  ShiftingSums shifting;       // fluid particles, with kShifting only
 };
 
 // View: position(i) -> Vector3d, velocity(i) -> Vector3f, density(i), kind(i), and
 // pressure_term(i) = P_i / rho_i^2 (from the equation of state; a backend may store or compute it).
 // Walker: for_each_segment(position, visit(begin, end, shift)).
-template <class Kernel, class View, class Walker>
+template <bool kShifting = false, class Kernel, class View, class Walker>
 SCREE_HOSTDEVICE ParticleRates compute_fluid_rates(std::uint32_t a, const View& particles,
                                                    const Walker& walker, const FluidModel& model,
                                                    const Kernel& kernel) {
@@ -56,6 +60,8 @@ SCREE_HOSTDEVICE ParticleRates compute_fluid_rates(std::uint32_t a, const View& 
   float density_rate = 0.0f;
   float diffusion_rate = 0.0f;
   float maximum_viscous_rate = 0.0f;
+  ShiftingSums shifting;
+  const bool wall_cancels_shift = model.shifting.mode == ShiftingMode::nobound;
 
   walker.for_each_segment(position_a, [&](std::uint32_t begin, std::uint32_t end,
                                           const Vector3d& shift) {
@@ -83,6 +89,15 @@ SCREE_HOSTDEVICE ParticleRates compute_fluid_rates(std::uint32_t a, const View& 
           viscous_rate > maximum_viscous_rate ? viscous_rate : maximum_viscous_rate;
       if (wall_a) continue;
 
+      const bool wall_b = particle_type(kind_b) == ParticleType::boundary;
+      if constexpr (kShifting) {
+        if (fluid_a) {
+          add_shifting_pair(shifting, mass_b / density_b, r_ab, gradient_factor,
+                            position_dot_gradient);
+          if (wall_b && wall_cancels_shift) shifting.blocked = true;
+        }
+      }
+
       // Momentum: pressure and viscosity (ViscoBoundFactor between fluid and solid).
       float pair_factor = pressure_term_a + particles.pressure_term(b);
       const bool fluid_pair = fluid_a && fluid_b;
@@ -109,7 +124,6 @@ SCREE_HOSTDEVICE ParticleRates compute_fluid_rates(std::uint32_t a, const View& 
       // so diffusing across the wall would pull the fluid next to it off equilibrium
       // (DualSPHysics's DDT2 variant).
       const DensityDiffusionModel& diffusion = model.density_diffusion;
-      const bool wall_b = particle_type(kind_b) == ParticleType::boundary;
       if (diffusion.type != DensityDiffusion::none && !wall_b) {
         diffusion_rate += diffusion.rate(r_ab, density_a, density_b, model.equation_of_state,
                                          mass_b, position_dot_gradient, inverse_softened_distance);
@@ -127,6 +141,7 @@ SCREE_HOSTDEVICE ParticleRates compute_fluid_rates(std::uint32_t a, const View& 
   }
   rates.density_rate = density_rate + diffusion_rate;
   rates.maximum_viscous_rate = maximum_viscous_rate;
+  rates.shifting = shifting;
   return rates;
 }
 
