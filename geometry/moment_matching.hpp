@@ -7,7 +7,7 @@
 // between lattice points (the lattice-point discrepancy of the Gauss circle and sphere
 // problems). For a disc or cylinder of 20 particles across this moves the polar moment by up
 // to 2 %: measured over random offsets, up to 1.0 % in area and 2.0 % in the polar moment for a
-// disc of D/dp = 20 (2D), 0.7 % in volume and 1.8 % in inertia for a cylinder of D = H = 20 dp.
+// disc of D/dp = 20 (2D), 0.9 % in volume and 1.8 % in inertia for a cylinder of D = H = 20 dp.
 //
 // Method. The candidates are the lattice points within dp/2 of the surface, inside or outside
 // (the points whose cell the surface cuts). Starting from the points inside, candidates are
