@@ -43,8 +43,9 @@ const double kTableSpin[] = {193.5, 381.1, 557.1, 544.2, 456.7, 355.2, 243.0, 12
 //    velocity oscillates during the impact and leaves reversed (Maw, Barber & Fawcett 1976,
 //    Wear 38:101: the rebound angle of the contact point turns negative at small incidence), so
 //    that omega' = (1 + beta) omega'_rigid and e_t = 1 - (1 + beta) k / (1 + k) with beta the
-//    contact point's tangential restitution; for nu = 0.23 (k_t/k_n = 2 (1 - nu) / (2 - nu))
-//    beta reaches about 0.35 mid-way between normal incidence and the switch: 40 %.
+//    contact point's tangential restitution, set by the ratio of the tangential to the normal
+//    contact period (k_t/k_n = 2 (1 - nu) / (2 - nu) for Mindlin's spring); this scene gives
+//    beta = 0.33 to 0.34 at 20 deg, the same at R = 3, 5 and 8 dp: 40 %.
 // The headline, omega' over every angle, holds to the looser band; the sliding metrics to 3 %.
 constexpr double kSlidingTolerance = 0.03;
 constexpr double kStickingTolerance = 0.40;
