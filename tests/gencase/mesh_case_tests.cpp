@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -16,6 +17,7 @@
 #include "gencase_test_support.hpp"
 #include "geometry/mesh_export.hpp"
 #include "geometry/primitive_meshes.hpp"
+#include "solver/io/case_directory.hpp"
 
 using namespace scree::gencase;
 using namespace scree::gencase::testing;
@@ -636,6 +638,54 @@ TEST_CASE("2D cases: a cylinder obstacle, a void and a body sliced by the x-z pl
                           mesh_element("role=\"boundary\" file=\"" + above + "\" units=\"m\"")}),
                 6, {"above_2d.stl", "does not cross the plane y = 0", "y range"});
   }
+}
+
+TEST_CASE("2D cases: a case with a mesh obstacle builds and runs end to end",
+          "[gencase][mesh][2d][cli]") {
+  // scree-gencase writes the case directory of a 2D dam break with a cylinder (axis along y)
+  // as an obstacle; scree-solver runs 10 steps of it.
+  const fs::path folder = scratch_folder() / "obstacle_2d_case";
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  scree::geometry::write_stl_ascii((folder / "cylinder.stl").string(),
+                                   cylinder_along_y(0.1, 0.6, 0.12, 128));
+  {
+    std::ofstream xml(folder / "case.xml");
+    xml << R"(<case name="obstacle2d" dimensions="2">
+  <constants gravity="0 0 -9.81" rhop0="1000" gamma="7" coefsound="20" hdp="2" cflnumber="0.2"/>
+  <geometry dp="0.01" domain_min="-0.05 0 -0.05" domain_max="1.05 0 0.6">
+    <box role="boundary" min="0 0 0" max="1 0 0.5" open="top" layers="3"/>
+    <box role="fluid" min="0 0 0" max="0.3 0 0.3" hydrostatic="true"/>
+    <mesh role="boundary" file="cylinder.stl" units="m" side="inside" layers="3"/>
+  </geometry>
+  <execution TimeMax="0.02" TimeOut="0.01"/>
+</case>
+)";
+  }
+  const fs::path case_directory = folder / "case";
+  const std::string gencase = std::string("\"") + SCREE_GENCASE_EXECUTABLE + "\" \"" +
+                              (folder / "case.xml").string() + "\" \"" + case_directory.string() +
+                              "\" --no-preview --quiet";
+  INFO(gencase);
+  REQUIRE(std::system(gencase.c_str()) == 0);
+  const scree::io::CaseData data = scree::io::read_case_directory(case_directory.string());
+  CHECK(data.particles.dimensions == 2);
+  CHECK(data.parameters.fluid_count == 30 * 30);
+  // The tank's walls alone, and the tank with the obstacle's walls: the obstacle adds its wall
+  // layers (the points of the disc within 3 dp of its rim).
+  CaseXmlParts tank_only =
+      parts_2d({R"(<box role="boundary" min="0 0 0" max="1 0 0.5" open="top" layers="3"/>)",
+                R"(<box role="fluid" min="0 0 0" max="0.3 0 0.3"/>)"});
+  tank_only.geometry_attributes = R"(dp="0.01" domain_min="-0.05 0 -0.05" domain_max="1.05 0 0.6")";
+  const std::uint64_t tank_walls = generate(tank_only).data.parameters.boundary_count;
+  const double ring = M_PI * (0.1 * 0.1 - 0.07 * 0.07) / (0.01 * 0.01);
+  CHECK(std::abs(double(data.parameters.boundary_count - tank_walls) - ring) < 0.1 * ring);
+  const std::string solver = std::string("\"") + SCREE_SOLVER_EXECUTABLE + "\" \"" +
+                             case_directory.string() + "\" \"" + (folder / "out").string() +
+                             "\" --threads 1 --max-steps 10 --quiet";
+  INFO(solver);
+  CHECK(std::system(solver.c_str()) == 0);
+  fs::remove_all(folder);
 }
 
 #endif  // SCREE_GENCASE_HAVE_GEOMETRY
