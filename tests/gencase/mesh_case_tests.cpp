@@ -1,6 +1,7 @@
 // Meshes in the case XML (needs the geometry library): a cube mesh gives the particles of the
 // equivalent box, units and placement are honoured, a void mesh cuts fluid, a body's particle
-// mass properties match its mesh, overlaps and bad meshes are errors naming file and line.
+// mass properties match its mesh, overlaps and bad meshes are errors naming file and line;
+// touching bodies build; 2D cases take meshes through their section by the plane y = 0.
 #if defined(SCREE_GENCASE_HAVE_GEOMETRY)
 
 #include <Eigen/Core>
