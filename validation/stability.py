@@ -30,8 +30,8 @@ DIFFUSIONS = ["none", "molteni", "fourtakas"]
 BOUNDARIES = ["dbc"]
 
 MAPS = [
-    {"map": "dambreak2d", "title": "2D dam break (Martin & Moyce), dp = a/20, to t = 0.19 s",
-     "case": "cases/dambreak2d/case.xml", "dp": 0.0028575, "parameters": {"TimeOut": 0.01},
+    {"map": "dambreak2d", "title": "2D dam break (Martin & Moyce), dp = a/20, to t = 0.12 s (T = 2.2)",
+     "case": "cases/dambreak2d/case.xml", "dp": 0.0028575, "parameters": {"TimeMax": 0.12, "TimeOut": 0.01},
      "energy_from": 0.0, "still_limit": None},
     {"map": "hydrostatic2d", "title": "hydrostatic tank, dp = 0.025 m, to t = 4 s",
      "case": "cases/hydrostatic2d/case.xml", "dp": 0.025, "parameters": {"TimeMax": 4, "TimeOut": 0.1},
@@ -82,7 +82,10 @@ def classify(run_dir, out_dir, tools, spec):
 
 def run_maps(options, tools, context):
     os.makedirs(os.path.join(options.work, "stability"), exist_ok=True)
+    chosen = [name for name in getattr(options, "maps", "").split(",") if name]
     for spec in MAPS:
+        if chosen and spec["map"] not in chosen:
+            continue
         started = time.time()
         runs = []
         base_dir = os.path.join(options.work, "stability", spec["map"] + "_case")

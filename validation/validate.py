@@ -285,6 +285,7 @@ def main():
                         help="the shared folder with reference records (default ../shared)")
     parser.add_argument("--stability", action="store_true", help="also run the stability maps")
     parser.add_argument("--stability-only", action="store_true", help="run only the stability maps")
+    parser.add_argument("--maps", default="", help="comma-separated stability maps (default: all)")
     parser.add_argument("--no-dem", action="store_true", help="skip scree-validate-dem")
     parser.add_argument("--report", action="store_true",
                         help="write docs/validation.md from WORK and --extra-results afterwards")

@@ -19,7 +19,7 @@ cmake -S . -B "$build-gencase" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSCREE_WITH_
 cmake --build "$build-gencase" --target scree-gencase -j2
 mkdir -p "$build/tools/lib"
 cp "$build-gencase/gencase/scree-gencase" "$build/tools/"
-for library in libtinyxml2.so.9 libgomp.so.1 libz.so.1; do
+for library in libtinyxml2.so.9 libmuparser.so.2 libgomp.so.1 libz.so.1; do
   cp -L "$(ldd "$build/tools/scree-gencase" "$build/solver/scree-solver" |
     awk -v name="$library" '$1 == name { print $3; exit }')" "$build/tools/lib/"
 done

@@ -15,6 +15,7 @@
   </geometry>
   <periodic x="true" z="true"/>
   <execution StepAlgorithm="symplectic" Kernel="wendland" ViscoTreatment="laminar" Visco="0.01"
-             DensityDT="molteni" DensityDTvalue="0.1" TimeMax="2" TimeOut="0.05"
+             DensityDT="molteni" DensityDTvalue="0.1" Shifting="full" ShiftCoef="-30"
+             TimeMax="2" TimeOut="0.05"
              RhopOutMin="0.5" RhopOutMax="1.5"/>
 </case>

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <sstream>
+#include <stdexcept>
 
 #include "postproc/kernel_sampler.hpp"
 #include "postproc/particle_view.hpp"
@@ -19,7 +21,7 @@ struct TankState {
 };
 
 TankState measure_frame(const io::Frame& frame, const io::CaseParameters& parameters, double x_min,
-                        double x_max, double floor) {
+                        double x_max, double floor, const std::vector<double>& probe_x) {
   const double dp = parameters.dp, g = 9.81, rho0 = parameters.reference_density;
   const auto kind = frame.get_field<std::uint32_t>("kind", 1);
   const auto position = frame.get_field<double>("position", 3);
@@ -58,8 +60,7 @@ TankState measure_frame(const io::Frame& frame, const io::CaseParameters& parame
   const postproc::ParticleView view = postproc::make_particle_view(frame, "frame");
   const postproc::KernelSampler sampler(view, parameters);
   const double support = 2.0 * parameters.smoothing_length;
-  for (int k = 0; k < 3; ++k) {
-    const double x = x_min + (x_max - x_min) * (k + 0.5) / 3.0;
+  for (const double x : probe_x) {
     for (double z = floor + support; z <= floor + state.depth - support; z += 0.05) {
       const auto sample = sampler.sample_fluid({x, 0.0, z});
       if (sample.neighbours == 0) continue;
@@ -76,10 +77,14 @@ TankState measure_frame(const io::Frame& frame, const io::CaseParameters& parame
 MeasureResult measure_hydrostatic_tank(const MeasureRequest& request) {
   const double x_min = request.number("x-min"), x_max = request.number("x-max");
   const double floor = request.number("floor", 0.0), settle = request.number("settle", 0.0);
+  std::vector<double> probe_x;
+  std::istringstream list(request.text("probe-x"));
+  for (std::string item; std::getline(list, item, ',');) probe_x.push_back(std::stod(item));
+  if (probe_x.empty()) throw std::invalid_argument("--probe-x names no vertical");
   std::vector<TankState> states;
   for_each_frame(request.output_directory, [&](const io::Frame& frame) {
     if (frame.time + 1e-12 >= settle)
-      states.push_back(measure_frame(frame, request.parameters, x_min, x_max, floor));
+      states.push_back(measure_frame(frame, request.parameters, x_min, x_max, floor, probe_x));
   });
   if (states.empty())
     throw std::runtime_error("no frame after --settle in " + request.output_directory);

@@ -2,7 +2,7 @@
 // in a tank with DBC walls, gravity ramped in. Per frame after --settle seconds:
 //   pressure error  max over interior probes |p_sph - rho0 g (H - z)| / (rho0 g H), with p_sph
 //                   the Shepard interpolation of postproc's KernelSampler at probes 2h inside
-//                   the fluid, every 0.05 m in z on three verticals across the tank;
+//                   the fluid, every 0.05 m in z on the verticals x = --probe-x (comma-separated);
 //   stillness       max |u| of the fluid / sqrt(g H);
 //   wall gap        (mean height of the lowest fluid particle of each interior column - top of
 //                   the floor's wall particles) / dp - 1: 0 when the fluid lies on the lattice
