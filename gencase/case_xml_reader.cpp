@@ -597,6 +597,9 @@ void read_execution(const XMLElement& element, CaseDescription& description) {
       a.number("ShiftTFS", p.dimensions == 2 ? 1.5 : 2.75);  // DualSPHysics's usual values
   require(p.shift_free_surface_threshold >= 0 && p.shift_free_surface_threshold < p.dimensions, a,
           "ShiftTFS must be in [0, dimensions) (1.5 in 2D, 2.75 in 3D; 0: no free-surface test)");
+  p.tensile_correction = a.number("TensileCorrection", p.tensile_correction);
+  require(p.tensile_correction >= 0, a,
+          "TensileCorrection must not be negative (0: off; 0.2 is usual)");
   a.finish();
   require_no_children(element, description.source_file);
 }

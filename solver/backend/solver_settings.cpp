@@ -112,6 +112,8 @@ SolverSettings make_solver_settings(const io::CaseParameters& p) {
       p.shift_free_surface_threshold < 0 ? default_threshold : p.shift_free_surface_threshold);
   shifting.interior_divergence = static_cast<float>(p.dimensions);
   shifting.maximum_distance = static_cast<float>(0.1 * p.dp);
+  model.tensile_correction.epsilon = static_cast<float>(p.tensile_correction);
+  model.tensile_correction.reference_distance = static_cast<float>(p.dp);
 
   settings.grid = make_cell_grid(p, 2.0 * p.smoothing_length);
   return settings;

@@ -59,6 +59,7 @@ void visit_parameters(Parameters& p, Visitor&& visit) {
   visit("Shifting", p.shifting);
   visit("ShiftCoef", p.shift_coefficient);
   visit("ShiftTFS", p.shift_free_surface_threshold);
+  visit("TensileCorrection", p.tensile_correction);
   visit("fluid_count", p.fluid_count);
   visit("boundary_count", p.boundary_count);
 }
@@ -171,6 +172,8 @@ void validate_case_parameters(const CaseParameters& p, const std::string& source
         "ShiftTFS must be below the number of dimensions (1.5 in 2D and 2.75 in 3D are usual; 0: "
         "no "
         "free-surface detection; negative: those defaults)");
+  if (!(p.tensile_correction >= 0 && std::isfinite(p.tensile_correction)))
+    fail("TensileCorrection must be a finite number >= 0 (0: off; 0.2 is usual)");
 }
 
 void write_case_parameters(const std::string& path, const CaseParameters& parameters) {

@@ -64,6 +64,9 @@ struct CaseParameters {
   std::string shifting = "none";
   double shift_coefficient = -2.0;
   double shift_free_surface_threshold = -1.0;
+  // TensileCorrection: epsilon of Monaghan's artificial stress in the fluid-fluid pressure term
+  // (Monaghan 2000; solver/physics/sph/tensile_correction.hpp); 0: off, 0.2 the usual value.
+  double tensile_correction = 0.0;
 
   std::uint64_t fluid_count = 0;
   std::uint64_t boundary_count = 0;

@@ -122,6 +122,42 @@ TEST_CASE("GPU parity: particle shifting, 50 steps", "[gpu][parity]") {
                kParitySteps);
 }
 
+// Monaghan's artificial stress (TensileCorrection 0.2): a periodic box of fluid under tension
+// (every density 0.2 % below rho0, so P < 0 everywhere, with random velocities), symplectic and
+// Verlet, and with shifting full on top; and the stirred 2D hydrostatic tank of the shifting
+// scene (walls, a free surface, the term only where the fluid's pressure is negative).
+TEST_CASE("GPU parity: tensile correction, 50 steps", "[gpu][parity]") {
+  if (skip_without_gpu("GPU parity: tensile correction")) return;
+  io::CaseParameters box = testing::box_parameters(2, 0.2, 0.005, true);
+  box.tensile_correction = 0.2;
+  box.density_diffusion = "molteni";
+  ParticleState stretched = testing::lattice_fluid(box, 0.3, 13);
+  for (float& density : stretched.density)
+    density = static_cast<float>(0.998 * box.reference_density);
+  check_parity("periodic box under tension, tensile 0.2, symplectic", box, stretched, kParitySteps);
+  box.step_algorithm = "verlet";
+  box.verlet_steps = 40;
+  check_parity("periodic box under tension, tensile 0.2, verlet", box, stretched, kParitySteps);
+  box.step_algorithm = "symplectic";
+  box.shifting = "full";
+  check_parity("periodic box under tension, tensile 0.2 with shifting full", box, stretched,
+               kParitySteps);
+
+  const io::CaseData tank = load_shipped_case("hydrostatic2d", 0.0);
+  ParticleState stirred = state_from_frame(tank.particles);
+  std::uint64_t random_state = 5;
+  for (std::size_t i = 0; i < stirred.size(); ++i) {
+    if (!is_fluid(stirred.kind[i])) continue;
+    stirred.velocity[i].x =
+        static_cast<float>(0.05 * (2.0 * testing::uniform_number(random_state) - 1.0));
+    stirred.velocity[i].z =
+        static_cast<float>(0.05 * (2.0 * testing::uniform_number(random_state) - 1.0));
+  }
+  io::CaseParameters parameters = tank.parameters;
+  parameters.tensile_correction = 0.2;
+  check_parity("hydrostatic2d tensile 0.2", parameters, stirred, kParitySteps);
+}
+
 TEST_CASE("GPU parity: the same particles are lost, for the same reasons", "[gpu][parity]") {
   if (skip_without_gpu("GPU parity: lost particles")) return;
   SmallCase small;

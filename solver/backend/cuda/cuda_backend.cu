@@ -9,6 +9,8 @@
 // Particle shifting (Shifting nobound or full) needs no memory of its own: the symplectic
 // corrector kernel computes and applies the shift in its pass; for Verlet the rates pass writes
 // the shift velocities into the second position buffer, free between the sort and the update.
+// TensileCorrection > 0 switches the template flag kTensile of both interaction kernels
+// (Monaghan's artificial stress, tensile_correction.hpp); no memory of its own either.
 // Memory per particle (symplectic): two state buffers of double3 position + float4 velocity/
 // density (80 B; the second one is the sort target, the rates buffer and the half step in turn),
 // kind and id (8 B), four 32-bit sort arrays (16 B; two of them are the kind/id sort targets),
@@ -191,17 +193,10 @@ class CudaBackend final : public Backend {
     FluidModel model = settings_.model;
     model.gravity = gravity_at(settings_, time);
     model.density_diffusion.gravity = model.gravity;
-    const auto h = static_cast<float>(settings_.smoothing_length);
-    if (bodies_.moving()) {
-      if (settings_.kernel == KernelType::wendland_c2) {
-        advance_with_bodies(model, WendlandC2Kernel::make(h, settings_.dimensions), time, report);
-      } else {
-        advance_with_bodies(model, CubicSplineKernel::make(h, settings_.dimensions), time, report);
-      }
-    } else if (settings_.kernel == KernelType::wendland_c2) {
-      advance(model, WendlandC2Kernel::make(h, settings_.dimensions), time, step_index, report);
+    if (model.tensile_correction.epsilon > 0.0f) {
+      advance_with_kernel<true>(model, time, step_index, report);
     } else {
-      advance(model, CubicSplineKernel::make(h, settings_.dimensions), time, step_index, report);
+      advance_with_kernel<false>(model, time, step_index, report);
     }
     report_checks(time + report.time_step, report);
     timer_.mark("report");
@@ -322,7 +317,30 @@ class CudaBackend final : public Backend {
             settings_.model.equation_of_state, id_.data()};
   }
 
-  template <class Kernel>
+  // The step with the case's kernel; kTensile: Monaghan's artificial stress in every pass
+  // (TensileCorrection > 0, tensile_correction.hpp).
+  template <bool kTensile>
+  void advance_with_kernel(const FluidModel& model, double time, std::uint64_t step_index,
+                           StepReport& report) {
+    const auto h = static_cast<float>(settings_.smoothing_length);
+    if (bodies_.moving()) {
+      if (settings_.kernel == KernelType::wendland_c2) {
+        advance_with_bodies<kTensile>(model, WendlandC2Kernel::make(h, settings_.dimensions), time,
+                                      report);
+      } else {
+        advance_with_bodies<kTensile>(model, CubicSplineKernel::make(h, settings_.dimensions), time,
+                                      report);
+      }
+    } else if (settings_.kernel == KernelType::wendland_c2) {
+      advance<kTensile>(model, WendlandC2Kernel::make(h, settings_.dimensions), time, step_index,
+                        report);
+    } else {
+      advance<kTensile>(model, CubicSplineKernel::make(h, settings_.dimensions), time, step_index,
+                        report);
+    }
+  }
+
+  template <bool kTensile, class Kernel>
   void advance(const FluidModel& model, const Kernel& kernel, double time, std::uint64_t step_index,
                StepReport& report) {
     const cuda::StepCounters initial = cuda::initial_step_counters(count_);
@@ -338,13 +356,13 @@ class CudaBackend final : public Backend {
     // Rates of the start state into the second state buffer (free until the predictor); with
     // Verlet and shifting, the shift velocities into the second position buffer.
     if (shifting && verlet()) {
-      cuda::rates_kernel<Kernel, true><<<blocks, cuda::kBlockSize>>>(
+      cuda::rates_kernel<Kernel, true, kTensile><<<blocks, cuda::kBlockSize>>>(
           view(position_, velocity_density_), walker, model, kernel, count_,
           other_velocity_density_.data(), counters_.data(), other_position_.data());
     } else {
-      cuda::rates_kernel<<<blocks, cuda::kBlockSize>>>(
-          view(position_, velocity_density_), walker, model, kernel, count_,
-          other_velocity_density_.data(), counters_.data());
+      cuda::rates_kernel<Kernel, false, kTensile>
+          <<<blocks, cuda::kBlockSize>>>(view(position_, velocity_density_), walker, model, kernel,
+                                         count_, other_velocity_density_.data(), counters_.data());
     }
     SCREE_CUDA_CHECK_LAUNCH("rates_kernel");
     cuda::StepCounters maxima{};
@@ -360,11 +378,11 @@ class CudaBackend final : public Backend {
       SCREE_CUDA_CHECK_LAUNCH("symplectic_predictor_kernel");
       timer_.mark("predictor");
       if (shifting) {
-        cuda::corrector_kernel<Kernel, false, true><<<blocks, cuda::kBlockSize>>>(
+        cuda::corrector_kernel<Kernel, false, true, kTensile><<<blocks, cuda::kBlockSize>>>(
             view(other_position_, other_velocity_density_), walker, model, kernel, count_, dt,
             limits_, position_.data(), velocity_density_.data(), flags_.data(), counters_.data());
       } else {
-        cuda::corrector_kernel<<<blocks, cuda::kBlockSize>>>(
+        cuda::corrector_kernel<Kernel, false, false, kTensile><<<blocks, cuda::kBlockSize>>>(
             view(other_position_, other_velocity_density_), walker, model, kernel, count_, dt,
             limits_, position_.data(), velocity_density_.data(), flags_.data(), counters_.data());
       }
@@ -397,7 +415,7 @@ class CudaBackend final : public Backend {
   // otherwise the sub-steps, each a half state, a DEM pass, a commit of the springs and a full
   // step with the fluid's load held at its half-step value. Last the body particles are placed
   // at the end state and checked.
-  template <class Kernel>
+  template <bool kTensile, class Kernel>
   void advance_with_bodies(const FluidModel& model, const Kernel& kernel, double time,
                            StepReport& report) {
     using Pose = cuda::CudaRigidBodies::Pose;
@@ -413,9 +431,9 @@ class CudaBackend final : public Backend {
     const bool contacts = bodies_.contacts();
     const float body_particle_mass = model.boundary_particle_mass;
     const Vector3d gravity = to_double(model.gravity);
-    cuda::rates_kernel<<<blocks, cuda::kBlockSize>>>(
-        view(position_, velocity_density_), walker, model, kernel, count_,
-        other_velocity_density_.data(), counters_.data());
+    cuda::rates_kernel<Kernel, false, kTensile>
+        <<<blocks, cuda::kBlockSize>>>(view(position_, velocity_density_), walker, model, kernel,
+                                       count_, other_velocity_density_.data(), counters_.data());
     SCREE_CUDA_CHECK_LAUNCH("rates_kernel");
     bodies_.start_pass(view(position_, velocity_density_), walker, other_velocity_density_.data(),
                        body_particle_mass, counters_.data());
@@ -442,12 +460,12 @@ class CudaBackend final : public Backend {
                   other_velocity_density_.data(), flags_.data(), counters_.data());
     timer_.mark("predictor");
     if (model.shifting.mode != ShiftingMode::none) {
-      cuda::corrector_kernel<Kernel, true, true><<<blocks, cuda::kBlockSize>>>(
+      cuda::corrector_kernel<Kernel, true, true, kTensile><<<blocks, cuda::kBlockSize>>>(
           view(other_position_, other_velocity_density_), walker, model, kernel, count_, dt,
           limits_, position_.data(), velocity_density_.data(), flags_.data(), counters_.data(),
           bodies_.coupling(body_particle_mass));
     } else {
-      cuda::corrector_kernel<Kernel, true><<<blocks, cuda::kBlockSize>>>(
+      cuda::corrector_kernel<Kernel, true, false, kTensile><<<blocks, cuda::kBlockSize>>>(
           view(other_position_, other_velocity_density_), walker, model, kernel, count_, dt,
           limits_, position_.data(), velocity_density_.data(), flags_.data(), counters_.data(),
           bodies_.coupling(body_particle_mass));

@@ -113,7 +113,9 @@ __device__ __forceinline__ void reduce_time_step_inputs(float force, float visco
 // Interaction pass at the start of a step: rates[a] = (dv_a/dt, drho_a/dt), plus the maxima that
 // set dt (CPU: OpenmpBackend::compute_rates). With kShifting (Verlet's pass) it also writes the
 // shift velocity s_a of each particle (shifting_velocity; zero for solids) to shift_velocities.
-template <class Kernel, bool kShifting = false>
+// kTensile: Monaghan's artificial stress in the fluid-fluid pressure terms
+// (tensile_correction.hpp).
+template <class Kernel, bool kShifting = false, bool kTensile = false>
 __global__ void __launch_bounds__(kBlockSize)
     rates_kernel(DeviceParticleView particles, CellNeighbourWalker walker, FluidModel model,
                  Kernel kernel, std::uint32_t count, float4* __restrict__ rates,
@@ -123,7 +125,7 @@ __global__ void __launch_bounds__(kBlockSize)
   float viscous_rate = 0.0f;
   if (a < count) {
     const ParticleRates result =
-        compute_fluid_rates<kShifting>(a, particles, walker, model, kernel);
+        compute_fluid_rates<kShifting, kTensile>(a, particles, walker, model, kernel);
     rates[a] = make_float4(result.acceleration.x, result.acceleration.y, result.acceleration.z,
                            result.density_rate);
     if constexpr (kShifting) {
@@ -185,8 +187,8 @@ struct BodyCoupling {
 // buffer, which no other thread reads in this pass. With moving bodies (kBodies), a body
 // particle leaves its fluid force per member instead and is checked where its body places it.
 // With kShifting a fluid particle's end position gets its shift (shifting.hpp; |u| at the half
-// step, as OpenmpBackend::step_symplectic).
-template <class Kernel, bool kBodies = false, bool kShifting = false>
+// step, as OpenmpBackend::step_symplectic). kTensile as in rates_kernel.
+template <class Kernel, bool kBodies = false, bool kShifting = false, bool kTensile = false>
 __global__ void __launch_bounds__(kBlockSize)
     corrector_kernel(DeviceParticleView half_particles, CellNeighbourWalker walker,
                      FluidModel model, Kernel kernel, std::uint32_t count, double dt,
@@ -196,7 +198,7 @@ __global__ void __launch_bounds__(kBlockSize)
   const std::uint32_t a = blockIdx.x * blockDim.x + threadIdx.x;
   if (a >= count) return;
   const ParticleRates rates =
-      compute_fluid_rates<kShifting>(a, half_particles, walker, model, kernel);
+      compute_fluid_rates<kShifting, kTensile>(a, half_particles, walker, model, kernel);
   const std::uint32_t kind = half_particles.kind(a);
   ParticleSnapshot end = symplectic_corrector(
       load_snapshot(positions, velocity_density, a), half_particles.density(a), rates.acceleration,

@@ -1,7 +1,8 @@
 // The CPU backend: OpenMP loops around the shared HOSTDEVICE physics (compute_fluid_rates and the
 // integrator updates). Particles are re-sorted by cell once per step. With particle shifting
 // (shifting.hpp) the pass before the position update (symplectic: the half-step pass; Verlet:
-// the step's only pass) also sums grad C and div r, and the update adds the shift.
+// the step's only pass) also sums grad C and div r, and the update adds the shift. With
+// TensileCorrection > 0 every pass adds Monaghan's artificial stress (tensile_correction.hpp).
 #include <omp.h>
 
 #include <cmath>
@@ -155,7 +156,8 @@ class OpenmpBackend final : public Backend {
   // for body particles the DEM contacts too: `spring_dt` and `commit_dt` as in
   // compute_dem_contacts); returns the dt constraints. With `with_shifting` the pass also leaves
   // each fluid particle's shift velocity (shifting_velocity at the pass's velocity) in
-  // shift_velocity_ (zero for solids).
+  // shift_velocity_ (zero for solids). With TensileCorrection > 0 (model.tensile_correction) the
+  // fluid-fluid pressure terms get the artificial stress.
   PassLimits compute_rates(const FluidModel& model, float spring_dt = 0.0f, float commit_dt = -1.0f,
                            StepReport* report = nullptr, bool with_shifting = false) {
     const std::size_t count = state_.size();
@@ -186,8 +188,9 @@ class OpenmpBackend final : public Backend {
     // Dynamic chunks: cost per particle varies (a dry wall particle is far cheaper than a fluid
     // one), and cell-sorted order clusters them; each particle is summed by one thread, so the
     // results do not depend on the schedule.
-    auto run = [&](const auto& kernel, auto shifting_switch) {
+    auto run = [&](const auto& kernel, auto shifting_switch, auto tensile_switch) {
       constexpr bool kShifting = decltype(shifting_switch)::value;
+      constexpr bool kTensile = decltype(tensile_switch)::value;
 #pragma omp parallel for schedule(dynamic, 256) \
     reduction(max : maximum_force, maximum_viscous_rate) reduction(min : contact_time_step) \
     reduction(+ : overflow)
@@ -198,8 +201,8 @@ class OpenmpBackend final : public Backend {
         // only fluid): skip the walk.
         if (type == ParticleType::fluid ||
             any_flagged_cell_around(settings_.grid, state_.position[i], cell_has_fluid_.data())) {
-          rates = compute_fluid_rates<kShifting>(static_cast<std::uint32_t>(i), view, walker, model,
-                                                 kernel);
+          rates = compute_fluid_rates<kShifting, kTensile>(static_cast<std::uint32_t>(i), view,
+                                                           walker, model, kernel);
         }
         if constexpr (kShifting) {
           shift_velocity_[i] = type == ParticleType::fluid
@@ -231,11 +234,19 @@ class OpenmpBackend final : public Backend {
       }
     };
     const auto h = static_cast<float>(settings_.smoothing_length);
+    const bool with_tensile = model.tensile_correction.epsilon > 0.0f;
+    auto run_tensile = [&](const auto& kernel, auto shifting_switch) {
+      if (with_tensile) {
+        run(kernel, shifting_switch, std::true_type{});
+      } else {
+        run(kernel, shifting_switch, std::false_type{});
+      }
+    };
     auto run_kernel = [&](const auto& kernel) {
       if (with_shifting) {
-        run(kernel, std::true_type{});
+        run_tensile(kernel, std::true_type{});
       } else {
-        run(kernel, std::false_type{});
+        run_tensile(kernel, std::false_type{});
       }
     };
     if (settings_.kernel == KernelType::wendland_c2) {

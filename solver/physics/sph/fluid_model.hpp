@@ -5,6 +5,7 @@
 #include "solver/physics/eos/tait.hpp"
 #include "solver/physics/sph/density_diffusion.hpp"
 #include "solver/physics/sph/shifting.hpp"
+#include "solver/physics/sph/tensile_correction.hpp"
 #include "solver/physics/vector3.hpp"
 
 namespace scree {
@@ -15,6 +16,7 @@ struct FluidModel {
   TaitEquationOfState equation_of_state;
   DensityDiffusionModel density_diffusion;
   ShiftingModel shifting;  // applied by the integrators after the position update
+  TensileCorrectionModel tensile_correction;  // fluid-fluid pressure term, with kTensile only
   ViscosityTreatment viscosity_treatment = ViscosityTreatment::artificial;
   float viscosity = 0.01f;                 // alpha (artificial) or nu0 in m^2/s (laminar)
   float viscosity_boundary_factor = 1.0f;  // ViscoBoundFactor: scales fluid-wall viscosity

@@ -19,6 +19,9 @@
 // With kShifting the same walk also sums, for fluid particles, the particle-shifting terms
 // grad C and div r (shifting.hpp) over fluid, wall and body neighbours; without it they are not
 // computed and the other sums are unchanged.
+// With kTensile the pressure term of fluid-fluid pairs gets Monaghan's artificial stress
+// f_ab^4 (R_a + R_b) (Monaghan 2000; tensile_correction.hpp); without it the pass is the plain
+// one above.
 #pragma once
 
 #include <cstdint>
@@ -42,7 +45,7 @@ struct ParticleRates {
 // View: position(i) -> Vector3d, velocity(i) -> Vector3f, density(i), kind(i), and
 // pressure_term(i) = P_i / rho_i^2 (from the equation of state; a backend may store or compute it).
 // Walker: for_each_segment(position, visit(begin, end, shift)).
-template <bool kShifting = false, class Kernel, class View, class Walker>
+template <bool kShifting = false, bool kTensile = false, class Kernel, class View, class Walker>
 SCREE_HOSTDEVICE ParticleRates compute_fluid_rates(std::uint32_t a, const View& particles,
                                                    const Walker& walker, const FluidModel& model,
                                                    const Kernel& kernel) {
@@ -62,6 +65,10 @@ SCREE_HOSTDEVICE ParticleRates compute_fluid_rates(std::uint32_t a, const View& 
   float maximum_viscous_rate = 0.0f;
   ShiftingSums shifting;
   const bool wall_cancels_shift = model.shifting.mode == ShiftingMode::nobound;
+  // 1 / W(dp), the normalisation of f_ab (with kTensile only).
+  float inverse_reference_kernel = 0.0f;
+  if constexpr (kTensile)
+    inverse_reference_kernel = 1.0f / kernel.value(model.tensile_correction.reference_distance);
 
   walker.for_each_segment(position_a, [&](std::uint32_t begin, std::uint32_t end,
                                           const Vector3d& shift) {
@@ -101,6 +108,13 @@ SCREE_HOSTDEVICE ParticleRates compute_fluid_rates(std::uint32_t a, const View& 
       // Momentum: pressure and viscosity (ViscoBoundFactor between fluid and solid).
       float pair_factor = pressure_term_a + particles.pressure_term(b);
       const bool fluid_pair = fluid_a && fluid_b;
+      if constexpr (kTensile) {
+        if (fluid_pair) {
+          pair_factor += artificial_stress_term(model.tensile_correction.epsilon,
+                                                kernel.value(distance) * inverse_reference_kernel,
+                                                pressure_term_a, particles.pressure_term(b));
+        }
+      }
       const float viscosity_scale = fluid_pair ? 1.0f : model.viscosity_boundary_factor;
       if (model.viscosity_treatment == ViscosityTreatment::artificial) {
         if (velocity_dot_position < 0.0f) {  // Monaghan's Pi_ab acts on approaching pairs only
