@@ -141,6 +141,20 @@ def series_chart(case, records, path):
     return True
 
 
+REASON_CODES = [("NaN", "NaN"), ("dt collapse", "DT"), ("particles lost", "STOP"), ("lost", "lost"),
+                ("energy growth", "E+"), ("not still", "MOV"), ("unstable", "UNST")]
+
+
+def reason_code(reason):
+    """Short cell labels: NaN = non-finite values, DT = dt at DtMin, STOP = the solver stopped the
+    run for losing too many particles, lost = particles removed in a finished run, E+ = energy
+    grew, MOV = a still tank moving; other reasons keep their first word."""
+    for prefix, code in REASON_CODES:
+        if reason.startswith(prefix):
+            return code
+    return reason.split()[0] if reason else "fail"
+
+
 def stability_chart(document, path):
     """A grid: columns the first axis, rows every combination of the others; green stable, red
     failed with the reason's first letters."""
@@ -165,7 +179,7 @@ def stability_chart(document, path):
                 continue
             colour = "#5cb85c" if run["stable"] else "#d9534f"
             axes.add_patch(plt.Rectangle((column_index, row_index), 1, 1, facecolor=colour, edgecolor="white"))
-            label = "ok" if run["stable"] else "".join(word[0] for word in run["reason"].split()[:2]).upper()
+            label = "ok" if run["stable"] else reason_code(run["reason"])
             axes.text(column_index + 0.5, row_index + 0.5, label, ha="center", va="center", fontsize=7)
     axes.set_xlim(0, len(column_values))
     axes.set_ylim(0, len(row_values))
@@ -293,8 +307,11 @@ def write_report(folders, docs):
         out += variant_section(records, variants)
     if maps:
         out += ["## Stability maps", "",
-                "Each cell is one run: ok = stable, else the first letters of the reason (validation/stability.py",
-                "and the DEM scenes of scree-validate-dem define the criteria).", ""]
+                "Each cell is one run: ok = stable; NaN = non-finite values; DT = dt held at DtMin; STOP = the solver",
+                "stopped the run for losing more than MaxLostFraction of the fluid; lost = particles removed (density",
+                "out of RhopOut or out of the domain) in a run that finished; E+ = the mechanical energy grew by more",
+                "than 1 % of the potential energy; MOV = the tank's kinetic energy at the end above 1e-4 of its",
+                "potential energy (validation/stability.py; the DEM map's criteria are in validation/dem/README.md).", ""]
         for document in maps:
             chart = os.path.join(chart_dir, f"stability_{document['map']}.png")
             stability_chart(document, chart)

@@ -294,6 +294,7 @@ def main():
     parser.add_argument("--prepare-cases", default="",
                         help="only build the case folders of the selected cases into this folder (to carry "
                              "to a machine whose scree-gencase lacks the mesh libraries), then stop")
+    parser.add_argument("--variants-only", action="store_true", help="run only the model variants")
     parser.add_argument("--no-variants", action="store_true", help="skip the model variants (solid/shell, 2D/3D)")
     parser.add_argument("--keep-frames", action="store_true", help="keep the frames of every run")
     options = parser.parse_args()
@@ -333,7 +334,7 @@ def main():
                 continue
             log(f"{spec['name']}: {spec['title']}")
             records = []
-            for index, resolution in chosen:
+            for index, resolution in ([] if options.variants_only else chosen):
                 record = run_resolution(spec, resolution, index, options, tools, context)
                 records.append(record)
                 if spec.get("error_mode") != "self_convergence":

@@ -41,7 +41,7 @@ TankState measure_frame(const io::Frame& frame, const io::CaseParameters& parame
       speed2 += double(velocity[3 * i + axis]) * velocity[3 * i + axis];
     state.velocity = std::max(state.velocity, std::sqrt(speed2));
     if (x < x_min || x > x_max) continue;
-    const long column = std::lround(x / dp);
+    const long column = long(std::floor(x / dp));  // particles sit at (i + 0.5) dp: column i
     auto top = column_top.emplace(column, z).first;
     top->second = std::max(top->second, z);
     auto bottom = column_bottom.emplace(column, z).first;
