@@ -112,9 +112,12 @@ def run_resolution(spec, resolution, index, options, tools, context, variant=Non
     variant_key = variant["key"] if variant else ""
     run_dir = os.path.join(options.work, "runs",
                            f"{spec['name']}{'_' + variant_key if variant_key else ''}__{safe}__{options.backend}")
-    shutil.rmtree(run_dir, ignore_errors=True)
-    os.makedirs(run_dir)
     case_dir, out_dir = os.path.join(run_dir, "case"), os.path.join(run_dir, "out")
+    reuse = options.remeasure and os.path.isfile(os.path.join(out_dir, "run.json")) and os.path.isdir(
+        os.path.join(out_dir, "frames"))
+    if not reuse:
+        shutil.rmtree(run_dir, ignore_errors=True)
+        os.makedirs(run_dir)
     record = {"case": spec["name"], "title": spec["title"], "backend": options.backend,
               "device": context["device"], "resolution": label, "resolution_index": index,
               "dp": resolution["dp"], "reference": spec.get("reference", ""),
@@ -126,7 +129,9 @@ def run_resolution(spec, resolution, index, options, tools, context, variant=Non
                "--quiet"]
     prebuilt_name = f"{spec['name']}{'_' + variant_key if variant_key else ''}__{safe}"
     prebuilt = os.path.join(options.prebuilt, prebuilt_name) if options.prebuilt else ""
-    if prebuilt and os.path.isdir(prebuilt):
+    if reuse:
+        pass  # --remeasure: the run of an earlier call (kept with --keep-frames) is measured again
+    elif prebuilt and os.path.isdir(prebuilt):
         shutil.copytree(prebuilt, case_dir)  # made by --prepare-cases where gencase has the mesh libraries
     elif run_logged(gencase, os.path.join(run_dir, "gencase.log")) != 0:
         record.update(status="gencase failed", metrics=[])
@@ -135,14 +140,14 @@ def run_resolution(spec, resolution, index, options, tools, context, variant=Non
     overrides.update(resolution.get("parameters", {}))
     if options.quick:
         overrides.update(spec.get("quick_parameters", {}))
-    if overrides:
+    if overrides and not reuse:
         case_parameters.override(os.path.join(case_dir, "parameters.txt"), overrides)
     solver = [tools["solver"], case_dir, out_dir, "--backend", options.backend, "--quiet"]
     threads = options.threads or spec.get("threads", 0)
     if threads and options.backend == "cpu":
         solver += ["--threads", str(threads)]
     started = time.time()
-    solver_status = run_logged(solver, os.path.join(run_dir, "solver.log"))
+    solver_status = 0 if reuse else run_logged(solver, os.path.join(run_dir, "solver.log"))
     wall = time.time() - started
     summary = {}
     if os.path.isfile(os.path.join(out_dir, "run.json")):
@@ -294,6 +299,8 @@ def main():
     parser.add_argument("--prepare-cases", default="",
                         help="only build the case folders of the selected cases into this folder (to carry "
                              "to a machine whose scree-gencase lacks the mesh libraries), then stop")
+    parser.add_argument("--remeasure", action="store_true",
+                        help="measure the runs already in WORK (made with --keep-frames) again, without running them")
     parser.add_argument("--variants-only", action="store_true", help="run only the model variants")
     parser.add_argument("--no-variants", action="store_true", help="skip the model variants (solid/shell, 2D/3D)")
     parser.add_argument("--keep-frames", action="store_true", help="keep the frames of every run")
