@@ -299,6 +299,7 @@ def main():
     parser.add_argument("--prepare-cases", default="",
                         help="only build the case folders of the selected cases into this folder (to carry "
                              "to a machine whose scree-gencase lacks the mesh libraries), then stop")
+    parser.add_argument("--resolutions", default="", help="comma-separated resolution labels (default: all)")
     parser.add_argument("--remeasure", action="store_true",
                         help="measure the runs already in WORK (made with --keep-frames) again, without running them")
     parser.add_argument("--variants-only", action="store_true", help="run only the model variants")
@@ -337,6 +338,8 @@ def main():
                 continue
             resolutions = spec["resolutions"]
             chosen = [(i, r) for i, r in enumerate(resolutions) if not options.quick or r["label"] in spec["quick"]]
+            if options.resolutions:
+                chosen = [(i, r) for i, r in chosen if r["label"] in options.resolutions.split(",")]
             if not chosen:
                 continue
             log(f"{spec['name']}: {spec['title']}")
