@@ -191,6 +191,28 @@ def finish(record, passed, problem):
     return record
 
 
+def trajectory_samples(record):
+    """The sampled centres of each body, in sample order: {body: [(x, y, z), ...]}."""
+    samples = {}
+    for row in record["series"]["trajectories"]["rows"]:
+        samples.setdefault(int(row[1]), []).append(row[2:])
+    return samples
+
+
+def trajectory_difference(record, base):
+    """Largest distance between two runs' body centres at the same sample (the samples of
+    body_trajectories are evenly spaced over each run's own output span, so sample k of two runs
+    to the same TimeMax is the same time to within an output step), over the base run's largest
+    displacement."""
+    ours, theirs = trajectory_samples(record), trajectory_samples(base)
+    worst = 0.0
+    for body, centres in ours.items():
+        for mine, other in zip(centres, theirs.get(body, [])):
+            worst = max(worst, math.dist(mine, other))
+    span = max((v for k, v in base["values"].items() if k.startswith("displacement_")), default=0.0)
+    return worst / span if span > 0 else worst
+
+
 def self_convergence(spec, records):
     """Cases without measured data (the cubes' trajectories): each resolution's error is the
     largest distance between its sampled trajectory and the finest resolution's, over the
@@ -198,17 +220,10 @@ def self_convergence(spec, records):
     finest = max((r for r in records if r.get("series")), key=lambda r: r["resolution_index"], default=None)
     if finest is None:
         return
-    reference = {(row[0], row[1]): row[2:] for row in finest["series"]["trajectories"]["rows"]}
-    span = max((v for k, v in finest["values"].items() if k.startswith("displacement_")), default=0.0)
     for record in records:
         if not record.get("series") or record is finest:
             continue
-        worst = 0.0
-        for row in record["series"]["trajectories"]["rows"]:
-            other = reference.get((row[0], row[1]))
-            if other:
-                worst = max(worst, math.dist(row[2:], other))
-        record["values"]["trajectory_difference_to_finest"] = worst / span if span > 0 else worst
+        record["values"]["trajectory_difference_to_finest"] = trajectory_difference(record, finest)
         finish_metrics(spec, record)
     finest["values"]["trajectory_difference_to_finest"] = 0.0
     finish_metrics(spec, finest)
@@ -220,12 +235,7 @@ def compare_with(spec, record, base):
     resolution (what modelling it otherwise changed)."""
     if base is None or not record.get("series") or not base.get("series"):
         return
-    reference = {(row[0], row[1]): row[2:] for row in base["series"]["trajectories"]["rows"]}
-    span = max((v for k, v in base["values"].items() if k.startswith("displacement_")), default=0.0)
-    worst = max((math.dist(row[2:], reference[(row[0], row[1])]) for row in record["series"]["trajectories"]["rows"]
-                 if (row[0], row[1]) in reference), default=0.0)
-    record["values"]["trajectory_difference_to_finest"] = worst / span if span > 0 else worst
-    record["values"]["difference_to_base_model"] = record["values"]["trajectory_difference_to_finest"]
+    record["values"]["trajectory_difference_to_finest"] = trajectory_difference(record, base)
     finish_metrics(spec, record)
 
 
