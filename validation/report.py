@@ -10,6 +10,7 @@ validation/analysis.md, copied into the report after the tables.
 import argparse
 import glob
 import itertools
+import textwrap
 import json
 import math
 import os
@@ -35,7 +36,10 @@ def load(folders):
     unique = {}
     for record in records:
         unique[(record["case"], record.get("variant_key", ""), record["resolution"], record["backend"])] = record
-    return list(unique.values()), maps
+    unique_maps = {}
+    for document in maps:
+        unique_maps[document["map"]] = document
+    return list(unique.values()), list(unique_maps.values())
 
 
 def format_value(value):
@@ -155,13 +159,23 @@ def reason_code(reason):
     return reason.split()[0] if reason else "fail"
 
 
+def ordered_axes(document):
+    """The swept step size (CFL number, time-step multiplier) first: it runs along the chart."""
+    axes_names = list(document["axes"])
+    for name in ("cfl", "step_multiplier"):
+        if name in axes_names:
+            axes_names.remove(name)
+            axes_names.insert(0, name)
+    return axes_names
+
+
 def stability_chart(document, path):
     """A grid: columns the first axis, rows every combination of the others; green stable, red
     failed with the reason's first letters."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    axes_names = document["axes"]
+    axes_names = ordered_axes(document)
     runs = document["runs"]
     column_values = sorted({run[axes_names[0]] for run in runs}, key=lambda v: (isinstance(v, str), v))
     row_axes = axes_names[1:]
@@ -178,8 +192,11 @@ def stability_chart(document, path):
             if run is None:
                 continue
             colour = "#5cb85c" if run["stable"] else "#d9534f"
-            axes.add_patch(plt.Rectangle((column_index, row_index), 1, 1, facecolor=colour, edgecolor="white"))
             label = "ok" if run["stable"] else reason_code(run["reason"])
+            if run["stable"] and run.get("reason", "").startswith("ok, but"):
+                colour = "#f0ad4e"  # stable, but the result is off (the DEM map: e more than 5 % off)
+                label = run["reason"].split("e ", 1)[-1].replace(" off", "").replace(" ", "")
+            axes.add_patch(plt.Rectangle((column_index, row_index), 1, 1, facecolor=colour, edgecolor="white"))
             axes.text(column_index + 0.5, row_index + 0.5, label, ha="center", va="center", fontsize=7)
     axes.set_xlim(0, len(column_values))
     axes.set_ylim(0, len(row_values))
@@ -188,7 +205,7 @@ def stability_chart(document, path):
     axes.set_yticks([i + 0.5 for i in range(len(row_values))])
     axes.set_yticklabels([" / ".join(str(v) for v in key) for key in row_values], fontsize=7)
     axes.set_xlabel(axes_names[0])
-    axes.set_title(document["title"], fontsize=9)
+    axes.set_title("\n".join(textwrap.wrap(document["title"], 90)), fontsize=9)
     axes.invert_yaxis()
     figure.tight_layout()
     figure.savefig(path, dpi=110)
@@ -197,7 +214,7 @@ def stability_chart(document, path):
 
 def first_failures(document):
     """For each combination of the other axes, the smallest first-axis value that fails."""
-    axes_names = document["axes"]
+    axes_names = ordered_axes(document)
     lines = []
     groups = {}
     for run in document["runs"]:
@@ -227,7 +244,7 @@ def variant_section(records, variants):
             if record is None:
                 continue
             values = ", ".join(f"{m['name']} = {format_value(m['value'])}" for m in record.get("metrics", [])
-                               if not m["informative"] or m["name"] == record["error"]["name"])
+                               if not m.get("informative") or m["name"] == record["error"]["name"])
             out.append(f"| {record['case']} | {label} | {record['backend']} | {record['resolution']} | "
                        f"{record.get('particles') or '-'} | {record.get('steps') or '-'} | "
                        f"{format_value(record.get('wall_seconds'))} | {values} |")
@@ -278,7 +295,7 @@ def write_report(folders, docs):
                     if found is None:
                         cells.append("-")
                     else:
-                        mark = "" if found["pass"] else (" (over)" if found["informative"] else " **fail**")
+                        mark = "" if found["pass"] else (" (over)" if found.get("informative") else " **fail**")
                         cells.append(format_value(found["value"]) + mark)
                 informative = " (reported)" if metric.get("informative") else ""
                 out.append(f"| {name}{informative} | {metric['comparison']} {format_value(metric['tolerance'])} "
@@ -311,7 +328,8 @@ def write_report(folders, docs):
                 "stopped the run for losing more than MaxLostFraction of the fluid; lost = particles removed (density",
                 "out of RhopOut or out of the domain) in a run that finished; E+ = the mechanical energy grew by more",
                 "than 1 % of the potential energy; MOV = the tank's kinetic energy at the end above 1e-4 of its",
-                "potential energy (validation/stability.py; the DEM map's criteria are in validation/dem/README.md).", ""]
+                "potential energy (validation/stability.py); in the DEM map a yellow cell is stable but its restitution",
+                "more than 5 % off the requested one (criteria: validation/dem/README.md).", ""]
         for document in maps:
             chart = os.path.join(chart_dir, f"stability_{document['map']}.png")
             stability_chart(document, chart)
@@ -320,8 +338,8 @@ def write_report(folders, docs):
                     f"{stable} of {len(document['runs'])} runs stable ({document.get('backend', 'cpu')}, "
                     f"{document.get('device', '')}, {document.get('date', '')}).", "",
                     f"![stability {document['map']}](validation/{os.path.basename(chart)})", "",
-                    f"First failure along {document['axes'][0]}:", "",
-                    f"| {' / '.join(document['axes'][1:])} | first failing {document['axes'][0]} | reason |",
+                    f"First failure along {ordered_axes(document)[0]}:", "",
+                    f"| {' / '.join(ordered_axes(document)[1:])} | first failing {ordered_axes(document)[0]} | reason |",
                     "|---|---|---|"] + first_failures(document) + [""]
     analysis = os.path.join(SOURCE, "validation", "analysis.md")
     if os.path.isfile(analysis):

@@ -251,7 +251,7 @@ def write_record(options, record):
 
 
 def print_record(record):
-    failed = [m["name"] for m in record.get("metrics", []) if not m["pass"] and not m["informative"]]
+    failed = [m["name"] for m in record.get("metrics", []) if not m["pass"] and not m.get("informative")]
     headline = record.get("error", {}).get("value")
     log(f"  {record['case']:<18} {record['resolution']:<10} {record.get('particles') or 0:>9} particles "
         f"{record.get('wall_seconds') or 0:8.1f} s  error {headline if headline is not None else '-'!s:<12.6} "
