@@ -76,8 +76,8 @@ def speed_accuracy_chart(case, records, path):
             cost = record["particles"] * record["steps"] / DUALSPHYSICS_RATE[backend]
             axes.axvline(cost, color="grey", linestyle=":", linewidth=0.8)
         if dual:
-            axes.plot([], [], color="grey", linestyle=":", label=f"DualSPHysics {backend.upper()} cost, same run "
-                                                                 f"(published rate; its error not known)")
+            axes.plot([], [], color="grey", linestyle=":", label=f"DualSPHysics {backend.upper()}: same particles x steps at its "
+                                                                 f"published rate (time loop only; its error not known)")
     tolerance = next((m["tolerance"] for r in records for m in r.get("metrics", [])
                       if m["name"] == r["error"]["name"]), None)
     if tolerance:
