@@ -67,24 +67,6 @@ WetScene cube_in_tank(double density, double bottom, const std::string& material
   return wet;
 }
 
-// Free-surface height away from the cube: top fluid particle of the columns near the x walls, +
-// dp/2.
-double free_surface(const ParticleState& particles) {
-  double sum = 0.0;
-  int columns = 0;
-  for (const double x : {3 * kDp, 4 * kDp, (kLength - 4) * kDp, (kLength - 3) * kDp}) {
-    double top = -1.0;
-    for (std::size_t i = 0; i < particles.size(); ++i) {
-      if (particle_type(particles.kind[i]) != ParticleType::fluid) continue;
-      if (std::fabs(particles.position[i].x - x) > 0.5 * kDp) continue;
-      top = std::max(top, particles.position[i].z);
-    }
-    sum += top + 0.5 * kDp;
-    ++columns;
-  }
-  return sum / columns;
-}
-
 }  // namespace
 
 TEST_CASE("a cube of density 500 floats at a draft of half its side",
@@ -100,7 +82,8 @@ TEST_CASE("a cube of density 500 floats at a draft of half its side",
     run.step();
     if (run.time() >= next_print) {
       const ParticleState particles = run.particles();
-      const double draft = free_surface(particles) - (run.bodies().states[0].centre.z - half_side);
+      const double draft = tank_free_surface(particles, kDp, kLength) -
+                           (run.bodies().states[0].centre.z - half_side);
       std::printf("t = %.2f s: draft %.4f side, vz %+.4f m/s\n", run.time(), draft / wet.side,
                   run.bodies().states[0].velocity.z);
       if (run.time() >= 1.5) {

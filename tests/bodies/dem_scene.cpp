@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "solver/app/state_frames.hpp"
@@ -194,6 +195,22 @@ ParticleState SceneRun::particles() const {
   ParticleState state;
   backend_->store(state);
   return state;
+}
+
+double tank_free_surface(const ParticleState& particles, double dp, double length) {
+  double sum = 0.0;
+  int columns = 0;
+  for (const double x : {3 * dp, 4 * dp, (length - 4) * dp, (length - 3) * dp}) {
+    double top = -1.0;
+    for (std::size_t i = 0; i < particles.size(); ++i) {
+      if (particle_type(particles.kind[i]) != ParticleType::fluid) continue;
+      if (std::fabs(particles.position[i].x - x) > 0.5 * dp) continue;
+      top = std::max(top, particles.position[i].z);
+    }
+    sum += top + 0.5 * dp;
+    ++columns;
+  }
+  return sum / columns;
 }
 
 }  // namespace scree::testing

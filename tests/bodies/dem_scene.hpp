@@ -78,4 +78,8 @@ class SceneRun {
   std::uint64_t steps_ = 0;
 };
 
+// Free-surface height of a tank with walls at x = 0 and x = `length` dp: the top fluid particle
+// of the columns 3 and 4 dp from each x wall (away from a body in the middle), + dp/2, averaged.
+double tank_free_surface(const ParticleState& particles, double dp, double length);
+
 }  // namespace scree::testing

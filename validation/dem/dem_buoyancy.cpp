@@ -21,6 +21,7 @@ namespace {
 
 using testing::DemSceneBuilder;
 using testing::SceneRun;
+using testing::tank_free_surface;
 
 constexpr double kSide = 0.1;  // m
 const int kSideCells[] = {4, 6, 8};
@@ -76,25 +77,6 @@ io::CaseData cube_in_tank(const Tank& tank, double density) {
   return scene.build();
 }
 
-// Free-surface height away from the cube: top fluid particle of the columns 3 and 4 dp from
-// each x wall, + dp/2.
-double free_surface(const ParticleState& particles, const Tank& tank) {
-  const double dp = tank.dp;
-  double sum = 0.0;
-  int columns = 0;
-  for (const double x : {3 * dp, 4 * dp, (tank.length - 4) * dp, (tank.length - 3) * dp}) {
-    double top = -1.0;
-    for (std::size_t i = 0; i < particles.size(); ++i) {
-      if (particle_type(particles.kind[i]) != ParticleType::fluid) continue;
-      if (std::fabs(particles.position[i].x - x) > 0.5 * dp) continue;
-      top = std::max(top, particles.position[i].z);
-    }
-    sum += top + 0.5 * dp;
-    ++columns;
-  }
-  return sum / columns;
-}
-
 }  // namespace
 
 std::vector<ResultRecord> run_buoyancy(const Options& options) {
@@ -130,7 +112,8 @@ std::vector<ResultRecord> run_buoyancy(const Options& options) {
         break;
       }
       if (run.time() >= next_sample) {
-        const double draft = free_surface(run.particles(), tank) - (body.centre.z - half_side);
+        const double draft =
+            tank_free_surface(run.particles(), tank.dp, tank.length) - (body.centre.z - half_side);
         if (run.time() >= 1.5) {
           draft_sum += draft;
           ++samples;
