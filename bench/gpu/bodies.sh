@@ -1,0 +1,82 @@
+#!/usr/bin/env bash
+# One device call (issue 6): the overhead of rigid bodies and DCDEM contacts on the GPU. Runs the
+# SPHERIC test 2 dam break at dp = 0.004 (12,967,448 particles of fluid and walls) without bodies
+# and with the ~10,000 granite rocks of bench/gpu/dambreak3d_debris.xml (the same fluid and walls
+# plus the rocks' particles), the same number of steps from t = 0, and prints a table.
+# The case with rocks is built on the CPU machine (debris needs the geometry build) and packed:
+#   build/gencase/scree-gencase bench/gpu/dambreak3d_debris.xml /tmp/debris_case
+#   bench/gpu/pack_case.sh /tmp/debris_case build-gpu/bodies/dambreak3d_debris
+# Usage (GPU machine, repository root): bench/gpu/bodies.sh [build folder] [steps]
+# Environment: OUT (logs and table, default out/gpu-bodies), SCREE_BENCH_WORK (scratch).
+set -uo pipefail
+cd "$(dirname "$0")/../.."
+build=${1:-build-gpu}
+steps=${2:-100}
+out=${OUT:-$PWD/out/gpu-bodies}
+work=${SCREE_BENCH_WORK:-/tmp/scree-gpu-bodies}
+packed="$build/bodies/dambreak3d_debris"
+export LD_LIBRARY_PATH="$PWD/$build/tools/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
+mkdir -p "$out"
+rm -rf "$work"
+mkdir -p "$work"
+status=0
+nvidia-smi --query-gpu=name,memory.total,driver_version --format=csv,noheader | tee "$out/gpu.txt"
+
+# Unpack the case with rocks (Python's lzma: the GPU machine may have no xz tool).
+mkdir -p "$work/with_bodies"
+cp "$packed"/*.txt "$work/with_bodies/"
+python3 - "$packed/particles.bin.xz" "$work/with_bodies/particles.bin" <<'PY' || status=1
+import lzma, shutil, sys
+with lzma.open(sys.argv[1]) as source, open(sys.argv[2], "wb") as target:
+    shutil.copyfileobj(source, target, 1 << 24)
+PY
+"$build/tools/scree-gencase" cases/dambreak3d/case.xml "$work/without_bodies" --dp 0.004 --quiet ||
+  status=1
+
+: > "$out/table.txt"
+for label in without_bodies with_bodies; do
+  echo "== $label: $steps steps"
+  SCREE_CUDA_PHASE_TIMES="$work/phases_$label.txt" "$build/solver/scree-solver" \
+    "$work/$label" "$work/run_$label" --backend gpu --max-steps "$steps" --quiet 2>&1 |
+    tail -3 | tee "$out/$label.log" || status=1
+  [ -f "$work/run_$label/run.json" ] || { status=1; continue; }
+  cp "$work/run_$label/run.json" "$out/run_$label.json"
+  cp "$work/phases_$label.txt" "$out/phases_$label.txt"
+  bodies=$(grep -c '^\[body' "$work/$label/bodies.txt" 2>/dev/null || true)
+  python3 - "$label" "$out/run_$label.json" "$out/phases_$label.txt" "${bodies:-0}" \
+    >> "$out/table.txt" <<'PY'
+import json, sys
+label, run_file, phase_file, bodies = sys.argv[1:5]
+run = json.load(open(run_file))
+phases = []
+for line in open(phase_file):
+    if line.startswith("#"): continue
+    name, seconds, share = line.split()
+    phases.append((float(share), name))
+phases.sort(reverse=True)
+shares = " ".join(f"{name} {100 * share:.1f}%" for share, name in phases)
+steps = run["steps_this_run"]
+print(f"{label:<15} {run['particles_initial']:>10} {bodies:>6} {steps:>5} "
+      f"{run['loop_seconds']:>8.3f} {1e3 * run['loop_seconds'] / steps:>8.2f} "
+      f"{run['dt']['mean']:>10.4g} {run['particle_steps_per_second']:>10.4g} "
+      f"{run['bytes_per_particle']:>6.1f}  {shares}")
+PY
+done
+echo
+echo "GPU: $(head -1 "$out/gpu.txt")"
+printf "%-15s %10s %6s %5s %8s %8s %10s %10s %6s  %s\n" case particles bodies steps loop_s ms/step \
+  dt_mean p-steps/s B/part "share of step time (CUDA events)"
+cat "$out/table.txt"
+python3 - "$out" <<'PY'
+import json, sys
+out = sys.argv[1]
+try:
+    runs = {k: json.load(open(f"{out}/run_{k}.json")) for k in ("without_bodies", "with_bodies")}
+except OSError:
+    sys.exit(0)
+per_step = {k: r["loop_seconds"] / r["steps_this_run"] for k, r in runs.items()}
+per_time = {k: r["loop_seconds"] / r["simulated_time"] for k, r in runs.items()}
+print(f"overhead of the bodies per step: {100 * (per_step['with_bodies'] / per_step['without_bodies'] - 1):.1f} %")
+print(f"overhead per simulated second: {100 * (per_time['with_bodies'] / per_time['without_bodies'] - 1):.1f} %")
+PY
+exit $status
