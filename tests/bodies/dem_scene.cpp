@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "solver/app/state_frames.hpp"
+#include "solver/backend/backend_factory.hpp"
 #include "solver/physics/particle_kind.hpp"
 
 namespace scree::testing {
@@ -156,10 +157,11 @@ io::CaseData DemSceneBuilder::build() const {
   return data;
 }
 
-SceneRun::SceneRun(const io::CaseData& data, int threads)
+SceneRun::SceneRun(const io::CaseData& data, int threads, const std::string& backend)
     : settings_(make_solver_settings(data.parameters)),
       system_(bodies::make_body_system(data)),
-      backend_(make_openmp_backend(settings_)),
+      backend_(backend == "cpu" ? make_openmp_backend(settings_)
+                                : make_backend(backend, settings_)),
       initial_(state_from_frame(data.particles)) {
   omp_set_num_threads(threads);
 }

@@ -53,10 +53,11 @@ class DemSceneBuilder {
 // The seed's DEM table (E, nu, e) with the usual densities; `friction` kinetic = static.
 io::MaterialRecord seed_material(const std::string& name, double friction = 0.3);
 
-// A run of the CPU backend on a scene, one step at a time.
+// A run of a backend ("cpu" by default, or "gpu": backend_factory.hpp) on a scene, one step at a
+// time.
 class SceneRun {
  public:
-  explicit SceneRun(const io::CaseData& data, int threads = 1);
+  explicit SceneRun(const io::CaseData& data, int threads = 1, const std::string& backend = "cpu");
   // Sets the initial state of body b (before the first step).
   void set_body_velocity(std::uint32_t body, const Vector3d& velocity,
                          const Vector3d& angular_velocity = {0, 0, 0});

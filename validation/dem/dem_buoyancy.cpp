@@ -10,6 +10,8 @@
 // present behaviour is guarded at 8 % (draft_error_guard, the gate).
 #include <cmath>
 #include <cstdio>
+#include <iterator>
+#include <vector>
 
 #include "dem_scene.hpp"
 #include "dem_validation.hpp"
@@ -86,9 +88,13 @@ std::vector<ResultRecord> run_buoyancy(const Options& options) {
     std::printf("  buoyancy: left out of --quick (the coarsest wet scene takes minutes)\n");
     return records;
   }
-  for (int index = 0; index < 3; ++index) {
+  const std::vector<int> sides =
+      options.buoyancy_sides.empty()
+          ? std::vector<int>(std::begin(kSideCells), std::end(kSideCells))
+          : options.buoyancy_sides;
+  for (int index = 0; index < static_cast<int>(sides.size()); ++index) {
     if (!options.runs_resolution(index)) continue;
-    const Tank tank = make_tank(kSideCells[index]);
+    const Tank tank = make_tank(sides[index]);
     ResultRecord record;
     record.case_name = "buoyancy";
     record.title = "Floating cube (density 500): equilibrium draft against Archimedes";
@@ -98,7 +104,8 @@ std::vector<ResultRecord> run_buoyancy(const Options& options) {
     const double start = wall_clock();
     const io::CaseData data = cube_in_tank(tank, 500.0);
     record.particles = data.parameters.fluid_count + data.parameters.boundary_count;
-    SceneRun run(data, options.threads);
+    SceneRun run(data, options.threads, options.backend);
+    record.backend = options.backend;
     const double half_side = 0.5 * tank.side * tank.dp;  // centre to face
     double draft_sum = 0.0;
     int samples = 0;

@@ -100,7 +100,8 @@ void ResultRecord::finish() {
 std::string record_json(const ResultRecord& r) {
   std::ostringstream out;
   out << "{\"case\": " << json_string(r.case_name) << ", \"title\": " << json_string(r.title)
-      << ", \"backend\": \"cpu\", \"device\": " << json_string("CPU (OpenMP backend)")
+      << ", \"backend\": " << json_string(r.backend) << ", \"device\": "
+      << json_string(r.backend == "gpu" ? "GPU (CUDA backend)" : "CPU (OpenMP backend)")
       << ",\n \"resolution\": " << json_string(r.resolution)
       << ", \"resolution_index\": " << r.resolution_index << ", \"dp\": " << json_number(r.dp)
       << ", \"particles\": " << r.particles << ",\n \"steps\": " << r.steps

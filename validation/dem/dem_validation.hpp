@@ -14,6 +14,9 @@ struct Options {
   int threads = 1;
   std::vector<std::string> cases;  // the families to run (empty: all, and the stability map)
   int resolution = -1;             // only this resolution index (-1: all)
+  std::string backend = "cpu";     // "gpu": the wet buoyancy scene on the CUDA backend
+  // Buoyancy's cube sides in particles (empty: 4, 6, 8); finer sides need the GPU.
+  std::vector<int> buoyancy_sides;
   bool runs_resolution(int index) const {
     return (resolution < 0 || index == resolution) && (!quick || index == 0);
   }
@@ -40,6 +43,7 @@ struct ResultRecord {
   unsigned long long steps = 0;
   double wall_seconds = 0.0;
   std::string status = "finished";
+  std::string backend = "cpu";
   std::vector<Metric> metrics;
   std::string headline;  // the name of the metric that is the headline error
   // The metric the exit status and the unit test hold to (empty: the headline); buoyancy's
