@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Builds, on this (CPU-only) machine, everything bench/gpu/run.sh needs on the GPU machine, into
 # one folder to carry (default build-gpu, < 64 MiB):
-#   build-gpu/               solver + GPU tests for sm_90 (-DSCREE_SOLVER_ONLY=ON; the CUDA
-#                            runtime is static, ldd lists only libc/libstdc++/libgomp/libz)
+#   build-gpu/               solver, GPU tests, scree-measure and scree-validate-dem for sm_90
+#                            (-DSCREE_SOLVER_ONLY=ON; the CUDA runtime is static, ldd lists only
+#                            libc/libstdc++/libgomp/libz)
 #   build-gpu/tools/         scree-gencase (no geometry, no CUDA) and the shared libraries the
 #                            GPU machine lacks (libtinyxml2; libgomp and libz as a precaution)
 # Usage: bench/gpu/prepare.sh [build folder]
@@ -12,7 +13,7 @@ build=${1:-build-gpu}
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSCREE_SOLVER_ONLY=ON \
   "-DSCREE_TEST_DIRECTORIES=solver;gpu" > /tmp/scree-gpu-configure.log
 cmake --build "$build" --target scree-solver gpu_parity_tests gpu_memory_tests \
-  gpu_body_parity_tests gpu_validation_tests scree-measure -j2
+  gpu_body_parity_tests gpu_validation_tests scree-measure scree-validate-dem -j2
 cmake -S . -B "$build-gencase" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSCREE_WITH_CUDA=OFF \
   -DSCREE_WITH_GEOMETRY=OFF -DSCREE_WITH_POSTPROC=OFF -DSCREE_TEST_DIRECTORIES=solver \
   > /tmp/scree-gpu-gencase-configure.log
