@@ -31,6 +31,7 @@ add_library(scree_gencase_core STATIC
   case_xml_reader.cpp
   initial_fields.cpp
   lattice.cpp
+  lattice_shell.cpp
   box_shapes.cpp
   parameter_resolution.cpp
   case_builder.cpp

@@ -281,7 +281,7 @@ GeneratedCase build_case(const CaseDescription& description) {
           std::binary_search(debris_keys.begin(), debris_keys.end(), key))
         return true;
       for (const MeshShape& body : body_meshes)
-        if (body.contains_key(key)) return true;
+        if (body.occupies_key(key)) return true;
       for (const IndexedShape& void_shape : void_shapes)
         if (void_shape.shape.contains(index)) return true;
       for (const MeshShape& void_mesh : void_meshes)
@@ -297,8 +297,11 @@ GeneratedCase build_case(const CaseDescription& description) {
                                               "index");
     }
     std::vector<std::uint64_t> field_keys;
-    for (const DebrisRock& rock : debris_fields.back().rocks)
-      field_keys.insert(field_keys.end(), rock.keys.begin(), rock.keys.end());
+    for (const DebrisRock& rock : debris_fields.back().rocks) {
+      const std::vector<std::uint64_t>& occupied =
+          rock.solid_keys.empty() ? rock.keys : rock.solid_keys;
+      field_keys.insert(field_keys.end(), occupied.begin(), occupied.end());
+    }
     std::sort(field_keys.begin(), field_keys.end());
     std::vector<std::uint64_t> merged_keys;
     merged_keys.reserve(debris_keys.size() + field_keys.size());
@@ -366,7 +369,7 @@ GeneratedCase build_case(const CaseDescription& description) {
       return false;
     }
     for (const MeshShape& body : body_meshes) {
-      if (!body.contains_key(key)) continue;
+      if (!body.occupies_key(key)) continue;  // a shell body's hollow holds no fluid either
       ++statistics.fluid_removed_by_body;
       return false;
     }

@@ -115,6 +115,10 @@ struct DebrisDescription {
   std::uint64_t seed = 1;
   int attempts = 1000;
   int clearance = 1;  // empty lattice layers between a rock and anything else
+  // fill="shell" layers="N": each rock keeps its outer N particle layers (lattice_shell.hpp);
+  // its mass and inertia stay those of the solid.
+  BodyFill fill = BodyFill::solid;
+  int layers = 0;
 };
 
 // <materials file="materials.xml" walls="concrete"/> (optional): the materials XML (relative to

@@ -1,12 +1,14 @@
 #include "gencase/debris_field.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <exception>
 #include <sstream>
 
+#include "gencase/lattice_shell.hpp"
 #include "geometry/debris_placement.hpp"
 #include "geometry/debris_rasterize.hpp"
 #include "geometry/debris_sampling.hpp"
@@ -252,9 +254,14 @@ DebrisField build(const DebrisDescription& d, const io::CaseParameters& paramete
     record.name = name;
     record.material = d.material;
     record.density = d.density;
-    record.fill = "solid";
-    record.layers = 0;
-    record.particle_count = rock.points.size();
+    std::sort(body.keys.begin(), body.keys.end());
+    if (d.fill == BodyFill::shell) {
+      body.solid_keys = body.keys;
+      body.keys = lattice_shell(body.solid_keys, d.layers, parameters.dimensions);
+    }
+    record.fill = d.fill == BodyFill::shell ? "shell" : "solid";
+    record.layers = d.fill == BodyFill::shell ? d.layers : 0;
+    record.particle_count = body.keys.size();
     record.solid_point_count = rock.points.size();
     record.particles = to_record(geometry::lattice_mass_properties(positions, dp, d.density));
     record.mesh = to_record(geometry::mesh_mass_properties(body.surface, d.density));

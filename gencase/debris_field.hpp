@@ -8,7 +8,8 @@
 //      asked (volume x density, mass, or fraction x region volume x density);
 //   4. placed largest first at uniform random rotations without overlap with each other or with
 //      anything `blocked`, with `clearance` empty lattice layers (geometry/debris_placement.hpp);
-//   5. one body per rock: its lattice points (every point inside, fill solid), the mass
+//   5. one body per rock: its lattice points (every point inside, or with fill="shell" the
+//      outer `layers` of them: lattice_shell.hpp), the mass
 //      properties of the points and of the placed mesh, the placed surface (for
 //      body_surfaces.vtp), and the report (target vs achieved curve, D-values, rock table).
 // Built only with the geometry library (SCREE_GENCASE_HAVE_GEOMETRY).
@@ -27,9 +28,12 @@
 namespace scree::gencase {
 
 struct DebrisRock {
-  io::BodyRecord record;            // particle_count = the points (solid fill)
-  std::vector<std::uint64_t> keys;  // sorted lattice keys (lattice.hpp)
-  geometry::Mesh surface;           // placed, world coordinates at t = 0
+  io::BodyRecord record;            // particle_count = the particles (keys)
+  std::vector<std::uint64_t> keys;  // sorted lattice keys (lattice.hpp) of the particles
+  // Every point of the solid rock (= keys with fill solid; a shell's keys are a subset): what
+  // fluid, walls and other rocks may not occupy.
+  std::vector<std::uint64_t> solid_keys;
+  geometry::Mesh surface;  // placed, world coordinates at t = 0
 };
 
 struct DebrisField {

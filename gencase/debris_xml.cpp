@@ -239,6 +239,19 @@ DebrisDescription read_debris(const tinyxml2::XMLElement& element,
   if (const auto clearance = a.integer("clearance")) debris.clearance = *clearance;
   require(debris.clearance >= 1 && debris.clearance <= 10,
           "clearance (empty lattice layers around each rock) must be in [1, 10]");
+  const std::string fill = a.choice("fill", {"solid", "shell"}).value_or("solid");
+  debris.fill = fill == "shell" ? BodyFill::shell : BodyFill::solid;
+  const auto layers = a.integer("layers");
+  if (debris.fill == BodyFill::shell) {
+    require(layers.has_value(),
+            "fill=\"shell\" needs layers=\"N\", the shell thickness in particle layers (the "
+            "kernel support 2h/dp is usual)");
+    require(*layers >= 1 && *layers <= 100, "layers (the shell thickness) must be in [1, 100]");
+    debris.layers = static_cast<int>(*layers);
+  } else {
+    require(!layers.has_value(),
+            "layers applies to fill=\"shell\" only; remove it or add fill=\"shell\"");
+  }
   a.finish();
   if (element.FirstChildElement() != nullptr) a.fail("takes attributes only, no elements inside");
   return debris;

@@ -69,6 +69,12 @@ struct MeshShape {
   bool contains_key(std::uint64_t key) const {
     return std::binary_search(keys.begin(), keys.end(), key);
   }
+  // Whether the shape takes the point: its particles, or for a body any point of its solid (a
+  // shell body's hollow included).
+  bool occupies_key(std::uint64_t key) const {
+    if (!solid_keys.empty()) return std::binary_search(solid_keys.begin(), solid_keys.end(), key);
+    return contains_key(key);
+  }
 };
 
 // Throws GencaseError at the mesh's element, with the geometry library's message (which names

@@ -7,7 +7,8 @@ if(TARGET scree_geometry)
   list(APPEND scree_debris_test_sources
     random_and_curve_tests.cpp
     debris_sampling_tests.cpp
-    debris_field_tests.cpp)
+    debris_field_tests.cpp
+    debris_shell_tests.cpp)
 endif()
 scree_add_test(NAME debris_tests LABELS unit
   SOURCES ${scree_debris_test_sources}

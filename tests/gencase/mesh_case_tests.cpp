@@ -349,6 +349,8 @@ TEST_CASE("a body's particle mass properties match the mesh within 1 % at D/dp =
     CHECK(hollow.particles.mass == body.particles.mass);
     CHECK(hollow.particles.inertia == body.particles.inertia);
     CHECK(shell.statistics.body_count == hollow.particle_count);
+    // The hollow holds no fluid either: the fluid is what the solid body leaves.
+    CHECK(shell.data.parameters.fluid_count == generated.data.parameters.fluid_count);
     // Every shell particle lies within 4 dp of the surface (the icosphere's faces lie within
     // 0.2 % of the radius inside the sphere).
     const auto shell_positions = positions_of(shell);
