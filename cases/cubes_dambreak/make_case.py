@@ -2,11 +2,14 @@
 """Writes the cubes_dambreak case XML (and cube.stl): 0.15 m cubes of density 800 hit by a
 0.40 m dam-break wave in a 0.70 m wide flume, the cubes' front face 1.70 m downstream of the gate.
 
-  make_case.py [--cubes 1|3] [--reservoir L] [--flume L] [--dp DP] [--time-max T] [--output FILE]
+  make_case.py [--cubes 1|3] [--reservoir L] [--flume L] [--dp DP] [--time-max T]
+               [--shell-layers N] [--output FILE]
 
 --reservoir: water length behind the gate (m, default 1.0); --flume: flume length from the back
 wall (m, default 5.0: at the wave's ~2 m/s the cubes stay inside for 1.5 s); --cubes 3 stacks
-three cubes. The gate is not modelled: the water column is released at t = 0.
+three cubes; --shell-layers N makes each cube a shell of N particle layers (fill="shell"; its mass
+and inertia stay the solid cube's). The gate is not modelled: the water column is released at
+t = 0.
 """
 import argparse
 
@@ -39,21 +42,25 @@ def main():
     parser.add_argument("--flume", type=float, default=5.0)
     parser.add_argument("--dp", type=float, default=0.02)
     parser.add_argument("--time-max", type=float, default=1.5)
+    parser.add_argument("--shell-layers", type=int, default=0)
     parser.add_argument("--output", default=None)
     arguments = parser.parse_args()
     if arguments.flume < arguments.reservoir + DISTANCE + SIDE + 0.5:
         parser.error("--flume must leave room for the cubes to move (at least reservoir + 2.35 m)")
     gate = arguments.reservoir
     front = gate + DISTANCE
+    fill = f' fill="shell" layers="{arguments.shell_layers}"' if arguments.shell_layers > 0 else ""
     cubes = []
     for level in range(arguments.cubes):
         cubes.append(
             '    <mesh role="body" name="cube%d" file="cube.stl" units="m" material="pine" '
-            'density="800"\n          translate="%.4f %.4f %.4f"/>'
-            % (level, front, 0.5 * (WIDTH - SIDE), level * (SIDE + STACK_GAP)))
+            'density="800"%s\n          translate="%.4f %.4f %.4f"/>'
+            % (level, fill, front, 0.5 * (WIDTH - SIDE), level * (SIDE + STACK_GAP)))
     name = "cubes_dambreak" if arguments.cubes == 1 else "cubes_dambreak_stack"
+    if arguments.shell_layers > 0:
+        name += "_shell"
     text = f"""<?xml version="1.0" encoding="UTF-8"?>
-<!-- Written by make_case.py (cases/cubes_dambreak/README.md): {arguments.cubes} cube(s) of 0.15 m,
+<!-- Written by make_case.py (cases/cubes_dambreak/README.md): {arguments.cubes} cube(s) of 0.15 m{', shells of ' + str(arguments.shell_layers) + ' layers' if arguments.shell_layers > 0 else ''},
      density 800, front face {DISTANCE} m downstream of the gate at x = {gate} m; 0.40 m of water
      behind it; flume {arguments.flume} m long, {WIDTH} m wide; dp = {arguments.dp} m. -->
 <case name="{name}" dimensions="3">

@@ -8,6 +8,7 @@
 #include "solver/io/frame.hpp"
 #include "solver/physics/particle_kind.hpp"
 #include "validation/measure.hpp"
+#include "validation/measures/body_trajectories.hpp"
 #include "validation/measures/dambreak2d_front.hpp"
 #include "validation/measures/mechanical_energy.hpp"
 
@@ -112,4 +113,38 @@ TEST_CASE("mechanical_energy sees energy created from nothing", "[unit][validati
   const double growth = 100.0 * (m * g * dp + 0.5 * m) / potential0;
   CHECK(result.values[0].first == "energy_growth");
   CHECK(result.values[0].second == Approx(growth).epsilon(1e-6));
+}
+
+TEST_CASE("body_trajectories: each body, or the centroid of a debris field", "[unit][validation]") {
+  const fs::path root = fs::current_path() / "measure_bodies";
+  fs::remove_all(root);
+  fs::create_directories(root / "out");
+  // Body 0 moves +x at 1 m/s, body 1 stays at (1, 0, 0): the centroid moves at 0.5 m/s.
+  std::string text = "time,body,x,y,z,qw,qx,qy,qz,vx,vy,vz,wx,wy,wz\n";
+  for (int step = 0; step <= 10; ++step) {
+    const double t = 0.1 * step;
+    text += std::to_string(t) + ",0," + std::to_string(t) + ",0,0,1,0,0,0,1,0,0,0,0,0\n";
+    text += std::to_string(t) + ",1,1,0,0,1,0,0,0,0,0,0,0,0,0\n";
+  }
+  write_csv(root / "out" / "body_poses.csv", text);
+  MeasureRequest request = request_for(root, 0.01);
+  request.options["samples"] = "11";
+  const auto each = scree::validation::measure_body_trajectories(request);
+  const auto value = [](const scree::validation::MeasureResult& result, const std::string& name) {
+    for (const auto& [key, number] : result.values)
+      if (key == name) return number;
+    FAIL("no value " << name);
+    return 0.0;
+  };
+  CHECK(value(each, "displacement_0") == Approx(1.0));
+  CHECK(value(each, "displacement_1") == Approx(0.0).margin(1e-12));
+  CHECK(value(each, "speed_max_0") == Approx(1.0));
+  request.options["bodies"] = "centroid";
+  const auto centroid = scree::validation::measure_body_trajectories(request);
+  CHECK(value(centroid, "displacement_0") == Approx(0.5));
+  CHECK(value(centroid, "bodies") == 2.0);
+  const auto& rows = centroid.series.at(0).second.rows;
+  REQUIRE(rows.size() == 11);
+  CHECK(rows[4][2] == Approx(0.5 * (0.4 + 1.0)));  // x of the centroid at t = 0.4
+  CHECK(rows[4][1] == 0.0);                        // one trajectory, as body 0
 }

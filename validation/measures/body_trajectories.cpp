@@ -46,6 +46,33 @@ MeasureResult measure_body_trajectories(const MeasureRequest& request) {
   MeasureResult result;
   Series series{{"time", "body", "x", "y", "z"}, {}};
   const double end = table.times.back();
+  // bodies = "centroid": the mean centre of all bodies as one trajectory (body 0), the bulk
+  // motion of a debris field, whose single rocks follow chaotic paths.
+  if (request.text("bodies", "each") == "centroid") {
+    const auto centroid_at = [&](double time, postproc::Vector3& centre) {
+      centre = {0, 0, 0};
+      for (std::uint32_t body = 0; body < table.body_count; ++body) {
+        const auto pose = postproc::pose_at_time(table, body, time);
+        if (!pose) return false;
+        for (int axis = 0; axis < 3; ++axis) centre[axis] += pose->centre[axis] / table.body_count;
+      }
+      return true;
+    };
+    postproc::Vector3 first{}, last{};
+    centroid_at(table.times.front(), first);
+    centroid_at(end, last);
+    result.add("displacement_0", distance(last, first));
+    result.add("bodies", double(table.body_count));
+    for (int k = 0; k < samples; ++k) {
+      const double time = end * k / std::max(1, samples - 1);
+      postproc::Vector3 centre{};
+      if (centroid_at(time, centre))
+        series.rows.push_back({time, 0.0, centre[0], centre[1], centre[2]});
+    }
+    result.add("time_last", end);
+    result.series.emplace_back("trajectories", series);
+    return result;
+  }
   for (std::uint32_t body = 0; body < table.body_count; ++body) {
     double speed = 0.0;
     for (std::size_t t = 0; t < table.times.size(); ++t)
