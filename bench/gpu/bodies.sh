@@ -24,11 +24,16 @@ nvidia-smi --query-gpu=name,memory.total,driver_version --format=csv,noheader | 
 
 # Unpack the case with rocks (Python's lzma: the GPU machine may have no xz tool).
 mkdir -p "$work/with_bodies"
-cp "$packed"/*.txt "$work/with_bodies/"
-python3 - "$packed/particles.bin.xz" "$work/with_bodies/particles.bin" <<'PY' || status=1
-import lzma, shutil, sys
-with lzma.open(sys.argv[1]) as source, open(sys.argv[2], "wb") as target:
-    shutil.copyfileobj(source, target, 1 << 24)
+python3 - "$packed" "$work/with_bodies" <<'PY' || status=1
+import glob, lzma, os, shutil, sys
+packed, target_dir = sys.argv[1:3]
+for path in glob.glob(os.path.join(packed, "*")):
+    name = os.path.basename(path)
+    if name.endswith(".xz"):
+        with lzma.open(path) as source, open(os.path.join(target_dir, name[:-3]), "wb") as target:
+            shutil.copyfileobj(source, target, 1 << 24)
+    else:
+        shutil.copy(path, target_dir)
 PY
 "$build/tools/scree-gencase" cases/dambreak3d/case.xml "$work/without_bodies" --dp 0.004 --quiet ||
   status=1

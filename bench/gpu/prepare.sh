@@ -31,12 +31,18 @@ if [ -d "$records" ]; then
   mkdir -p "$build/shared/reference/dambreak3d_spheric2"
   cp "$records"/*.dat "$build/shared/reference/dambreak3d_spheric2/"
 fi
-# Cases with meshes need a gencase with the geometry libraries: build their case folders here
-# (SCREE_GEOMETRY_BUILD: a full build folder, default build/) for `validate.py --prebuilt`.
+# Cases with meshes or debris need a gencase with the geometry libraries: build their case
+# folders here (SCREE_GEOMETRY_BUILD: a full build folder, default build/) for
+# `validate.py --prebuilt`, packed as $build/prebuilt.tar.xz (the lattices compress ~50x; the
+# previews and surfaces, which the solver does not read, are left out). bench/gpu/suite.sh
+# unpacks it into /tmp/prebuilt.
 geometry_build=${SCREE_GEOMETRY_BUILD:-build}
 if [ -x "$geometry_build/gencase/scree-gencase" ]; then
-  python3 validation/validate.py --build "$geometry_build" --prepare-cases "$build/prebuilt" \
-    --cases cubes_dambreak --work /tmp/scree-prepare-cases > /dev/null
+  rm -rf /tmp/scree-prebuilt && mkdir -p /tmp/scree-prebuilt
+  python3 validation/validate.py --build "$geometry_build" --prepare-cases /tmp/scree-prebuilt/prebuilt \
+    --cases cubes_dambreak,debrisflow --work /tmp/scree-prepare-cases > /dev/null
+  find /tmp/scree-prebuilt -name "*.vtp" -delete -o -name "*.png" -delete
+  tar -cJf "$build/prebuilt.tar.xz" -C /tmp/scree-prebuilt prebuilt
 fi
 du -sh "$build"
-echo "carry '$build' and run: bench/gpu/run.sh $build"
+echo "carry '$build' (or the parts a script needs) and run: bench/gpu/run.sh $build, or bench/gpu/suite.sh $build"

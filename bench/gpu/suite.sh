@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# Everything the GPU machine is needed for, in one device call (machines are scarce): first, at
+# once, the GPU tests (bench/gpu/run.sh without benchmark), compute-sanitizer racecheck per test
+# case (bench/gpu/racecheck.sh) and the buoyancy scene at fine resolutions (scree-validate-dem);
+# then, alone on the card so the timings hold, the bodies benchmark (bench/gpu/bodies.sh); then
+# the GPU validation runs (validation/validate.py --gpu) until SCREE_SUITE_VALIDATION_SECONDS.
+# Each part writes under $OUT as it goes, so a call cut short keeps what finished.
+# Usage (GPU machine, repository root): bench/gpu/suite.sh [build folder]
+# Environment: OUT; SCREE_SUITE_SIDES (buoyancy cube sides, default 12,16,20);
+#   SCREE_SUITE_CASES (validate.py --cases, default the 2D cases, cubes and debris flow);
+#   SCREE_SUITE_VALIDATION_SECONDS (default 240); SCREE_SANITIZER_LIMIT (default 200).
+set -uo pipefail
+cd "$(dirname "$0")/../.."
+build=${1:-build-gpu}
+out=${OUT:-$PWD/out/gpu-suite}
+mkdir -p "$out"
+export LD_LIBRARY_PATH="$PWD/$build/tools/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
+cases=/tmp/scree-suite-cases
+mkdir -p "$cases"
+"$build/tools/scree-gencase" cases/dambreak3d/case.xml "$cases/dambreak3d" --dp 0.02 --quiet
+"$build/tools/scree-gencase" cases/hydrostatic2d/case.xml "$cases/hydrostatic2d" --quiet
+start=$(date +%s)
+stamp() { echo "[$(($(date +%s) - start)) s] $*"; }
+
+stamp "tests, racecheck and buoyancy at once"
+(SCREE_BENCH_VALIDATION=0 SCREE_BENCH_DPS=" " SCREE_BENCH_WORK=/tmp/scree-suite-tests \
+  OUT="$out/tests" OMP_NUM_THREADS=4 bench/gpu/run.sh "$build" > "$out/tests.txt" 2>&1) &
+tests=$!
+(SCREE_GPU_CASES="$cases" SCREE_SANITIZER_LIMIT=${SCREE_SANITIZER_LIMIT:-200} OUT="$out/sanitizer" \
+  bench/gpu/racecheck.sh "$build" > "$out/racecheck.txt" 2>&1) &
+race=$!
+("$build/validation/dem/scree-validate-dem" --case buoyancy --backend gpu \
+  --buoyancy-sides "${SCREE_SUITE_SIDES:-12,16,20}" --output "$out/dem" > "$out/buoyancy.txt" 2>&1) &
+buoyancy=$!
+wait $tests; stamp "tests done (exit $?)"
+grep -E "test cases|assertions|FAILED|skipped|^== " "$out/tests.txt"
+wait $buoyancy; stamp "buoyancy done (exit $?)"
+grep -E "buoyancy" "$out/buoyancy.txt"
+wait $race; stamp "racecheck done (exit $?)"
+tail -20 "$out/racecheck.txt"
+
+stamp "bodies benchmark"
+OUT="$out/bodies" bench/gpu/bodies.sh "$build" 100 > "$out/bodies.txt" 2>&1
+tail -7 "$out/bodies.txt"
+
+stamp "validation"
+[ -f "$build/prebuilt.tar.xz" ] &&
+  python3 -c "import sys, tarfile; tarfile.open(sys.argv[1]).extractall('/tmp')" "$build/prebuilt.tar.xz"
+timeout "${SCREE_SUITE_VALIDATION_SECONDS:-240}" python3 validation/validate.py --gpu --build "$build" \
+  --work /tmp/scree-suite-validation --results "$out/validation/results" --shared "$build/shared" \
+  --prebuilt /tmp/prebuilt --no-dem \
+  --cases "${SCREE_SUITE_CASES:-dambreak2d,hydrostatic2d,taylor_green,rotating_patch,cubes_dambreak,debrisflow}" \
+  > "$out/validation.txt" 2>&1
+stamp "validation done (exit $?)"
+grep -E "pass|FAIL|variant|skipped" "$out/validation.txt" | tail -30
