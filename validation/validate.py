@@ -267,6 +267,8 @@ def load_specs(selected):
         if selected and spec["name"] not in selected:
             continue
         specs.append(spec)
+    if selected:  # in the order asked for (a time-limited run does the first ones first)
+        specs.sort(key=lambda spec: selected.index(spec["name"]))
     return specs
 
 

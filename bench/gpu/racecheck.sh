@@ -20,6 +20,7 @@ if [ ! -d "$cases/dambreak3d" ]; then
   "$build/tools/scree-gencase" cases/hydrostatic2d/case.xml "$cases/hydrostatic2d" --quiet
 fi
 export SCREE_GPU_CASES="$cases" OMP_NUM_THREADS=2
+sanitizer=$(command -v compute-sanitizer || echo /usr/local/cuda/bin/compute-sanitizer)
 pids=()
 names=()
 for test in gpu_parity_tests gpu_body_parity_tests gpu_memory_tests; do
@@ -30,7 +31,7 @@ for test in gpu_parity_tests gpu_body_parity_tests gpu_memory_tests; do
     # A comma separates test specs on Catch2's command line: match up to it, then a wildcard.
     [[ "$name" == *,* ]] && name="${name%%,*}*"
     log="$out/${test}__$(echo "$name" | tr -c 'A-Za-z0-9' '_' | cut -c1-60).log"
-    timeout "$limit" compute-sanitizer --tool "$tool" --error-exitcode 9 "$binary" "$name" \
+    timeout "$limit" "$sanitizer" --tool "$tool" --error-exitcode 9 "$binary" "$name" \
       > "$log" 2>&1 &
     pids+=($!)
     names+=("$test: $name")
