@@ -11,6 +11,7 @@
 #include "validation/measures/body_trajectories.hpp"
 #include "validation/measures/dambreak2d_front.hpp"
 #include "validation/measures/mechanical_energy.hpp"
+#include "validation/measures/spheric_probes.hpp"
 
 namespace {
 
@@ -147,4 +148,18 @@ TEST_CASE("body_trajectories: each body, or the centroid of a debris field", "[u
   REQUIRE(rows.size() == 11);
   CHECK(rows[4][2] == Approx(0.5 * (0.4 + 1.0)));  // x of the centroid at t = 0.4
   CHECK(rows[4][1] == 0.0);                        // one trajectory, as body 0
+}
+
+TEST_CASE("windowed_peak: the largest centred moving average", "[unit][validation]") {
+  // A one-sample spike of 10 on zeros sampled every 1 ms: a +-2 ms window averages it over 5.
+  std::vector<double> times, values;
+  for (int k = 0; k <= 100; ++k) {
+    times.push_back(0.001 * k);
+    values.push_back(k == 50 ? 10.0 : 0.0);
+  }
+  CHECK(scree::validation::windowed_peak(times, values, 0.0) == Approx(10.0));
+  CHECK(scree::validation::windowed_peak(times, values, 0.0021) == Approx(2.0));
+  // A plateau of 3 wider than the window keeps its height.
+  for (int k = 20; k <= 40; ++k) values[k] = 3.0;
+  CHECK(scree::validation::windowed_peak(times, values, 0.0021) == Approx(3.0));
 }

@@ -1,5 +1,6 @@
 #include "validation/measures/spheric_probes.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <sstream>
@@ -20,6 +21,23 @@ std::string lower(std::string text) {
 }
 
 }  // namespace
+
+// A one-frame impact spike of a weakly-compressible run is an acoustic transient of the impact,
+// shorter than the load it is compared with; averaging both signals over the same window (the
+// record's README uses +-10 ms for P1; the record is sampled at about 1 kHz, the run at its
+// output interval) compares the loads.
+double windowed_peak(const std::vector<double>& times, const std::vector<double>& values,
+                     double half_window) {
+  double peak = -1e300;
+  std::size_t begin = 0, end = 0;
+  double sum = 0.0;
+  for (std::size_t centre = 0; centre < times.size(); ++centre) {
+    while (end < times.size() && times[end] <= times[centre] + half_window) sum += values[end++];
+    while (times[begin] < times[centre] - half_window) sum -= values[begin++];
+    peak = std::max(peak, sum / double(end - begin));
+  }
+  return peak;
+}
 
 MeasureResult measure_spheric_probes(const MeasureRequest& request) {
   postproc::ProbeDefinitions definitions = postproc::read_probe_definitions(request.text("probes"));
@@ -53,6 +71,28 @@ MeasureResult measure_spheric_probes(const MeasureRequest& request) {
       result.add(name + "_peak_error",
                  std::abs(comparison.simulated_peak - comparison.reference_peak) /
                      comparison.reference_peak);
+      // Both signals averaged over the same window (--filter-window, s; default 0.02: +-10 ms).
+      const double window = request.number("filter-window", 0.02);
+      const auto probe = std::find(series.names.begin(), series.names.end(), comparison.name);
+      const postproc::ReferenceRecord* record = nullptr;
+      int column = -1;
+      for (const auto& candidate : records) {
+        column = candidate.column_index(comparison.name);
+        if (column > 0) {
+          record = &candidate;
+          break;
+        }
+      }
+      if (probe != series.names.end() && record != nullptr && window > 0.0) {
+        const std::size_t index = std::size_t(probe - series.names.begin());
+        std::vector<double> simulated;
+        for (const auto& row : series.values) simulated.push_back(row[index]);
+        const double ours = windowed_peak(series.time, simulated, 0.5 * window);
+        const double theirs = windowed_peak(record->time, record->columns[column], 0.5 * window);
+        result.add(name + "_peak_filtered", ours);
+        result.add(name + "_peak_filtered_reference", theirs);
+        result.add(name + "_peak_filtered_error", std::abs(ours - theirs) / theirs);
+      }
     }
   }
   result.add("frames", double(series.time.size()));
