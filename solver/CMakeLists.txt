@@ -30,9 +30,17 @@ add_library(scree_cpu_backend STATIC
   neighbors/counting_sort.cpp
   backend/solver_settings.cpp
   backend/openmp/openmp_backend.cpp
+  backend/openmp/candidate_filter.cpp
   backend/openmp/openmp_rigid_bodies.cpp)
 target_link_libraries(scree_cpu_backend PUBLIC scree_physics scree_io scree_bodies OpenMP::OpenMP_CXX)
-target_compile_options(scree_cpu_backend PRIVATE $<$<COMPILE_LANGUAGE:CXX>:-O3 -march=x86-64-v3 -ffp-contract=off>)
+# AVX2 (x86-64-v3); no contraction (CPU and GPU round alike with SCREE_CUDA_FMAD=OFF). The pair
+# loop of the interaction pass (backend/openmp/candidate_filter.hpp) vectorises only with
+# -fno-math-errno (sqrtf inline), -fno-trapping-math (its conditional terms become selects) and
+# loop unswitching allowed on a large body (the model's and particle a's branches leave the
+# loop); none of these changes a result.
+target_compile_options(scree_cpu_backend PRIVATE $<$<COMPILE_LANGUAGE:CXX>:-O3 -march=x86-64-v3
+  -ffp-contract=off -fno-math-errno -fno-trapping-math --param=max-unswitch-insns=2000
+  --param=max-unswitch-level=5>)
 
 # The solver application (time loop, frames, run.json) as a library for tests, plus the binary.
 add_library(scree_solver_app STATIC

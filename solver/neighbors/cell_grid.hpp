@@ -99,6 +99,7 @@ SCREE_HOSTDEVICE SCREE_FORCEINLINE bool any_flagged_cell_around(const CellGrid& 
 // Walks the contiguous particle runs of the cells around a particle. `cell_begin` has
 // cell_count()+1 entries: the particles of cell c are [cell_begin[c], cell_begin[c+1]).
 // The callback receives (begin, end, shift) where shift is added to the neighbour position.
+// Runs are visited z, then y, ascending; each run is one row's cells in ascending x.
 struct CellNeighbourWalker {
   CellGrid grid;
   const std::uint32_t* cell_begin;
@@ -106,6 +107,20 @@ struct CellNeighbourWalker {
   template <class Visit>
   SCREE_HOSTDEVICE SCREE_FORCEINLINE void for_each_segment(const Vector3d& position,
                                                            Visit&& visit) const {
+    const CellCoordinates centre = grid.cell_of(position);
+    const int low[3] = {-grid.search_range[0], -grid.search_range[1], -grid.search_range[2]};
+    const int high[3] = {grid.search_range[0], grid.search_range[1], grid.search_range[2]};
+    walk(centre, low, high,
+         [&](std::uint32_t begin, std::uint32_t end, const Vector3d& shift,
+             const CellCoordinates&) { visit(begin, end, shift); });
+  }
+
+  // The same walk, also telling each run's first cell: visit(begin, end, shift, first_cell),
+  // where the run holds the cells first_cell.x, first_cell.x + 1, ... of row (first_cell.y,
+  // first_cell.z) (for positions stored relative to their cell: openmp/candidate_filter.hpp).
+  template <class Visit>
+  SCREE_HOSTDEVICE SCREE_FORCEINLINE void for_each_run(const Vector3d& position,
+                                                       Visit&& visit) const {
     const CellCoordinates centre = grid.cell_of(position);
     const int low[3] = {-grid.search_range[0], -grid.search_range[1], -grid.search_range[2]};
     const int high[3] = {grid.search_range[0], grid.search_range[1], grid.search_range[2]};
@@ -136,7 +151,9 @@ struct CellNeighbourWalker {
       low[axis] = from < -range ? -range : (from > 0 ? 0 : from);
       high[axis] = to > range ? range : (to < 0 ? 0 : to);
     }
-    walk(centre, low, high, visit);
+    walk(centre, low, high,
+         [&](std::uint32_t begin, std::uint32_t end, const Vector3d& shift,
+             const CellCoordinates&) { visit(begin, end, shift); });
   }
 
  private:
@@ -157,7 +174,7 @@ struct CellNeighbourWalker {
               centre.x + high[0] >= grid.counts[0] ? grid.counts[0] - 1 : centre.x + high[0];
           visit(cell_begin[grid.linear_index(first, cell_y, cell_z)],
                 cell_begin[grid.linear_index(last, cell_y, cell_z) + 1],
-                Vector3d{0.0, shift_y, shift_z});
+                Vector3d{0.0, shift_y, shift_z}, CellCoordinates{first, cell_y, cell_z});
           continue;
         }
         // Periodic x: up to three runs (wrapped below, inside, wrapped above).
@@ -167,16 +184,17 @@ struct CellNeighbourWalker {
         const int inside_last = last >= grid.counts[0] ? grid.counts[0] - 1 : last;
         visit(cell_begin[grid.linear_index(inside_first, cell_y, cell_z)],
               cell_begin[grid.linear_index(inside_last, cell_y, cell_z) + 1],
-              Vector3d{0.0, shift_y, shift_z});
+              Vector3d{0.0, shift_y, shift_z}, CellCoordinates{inside_first, cell_y, cell_z});
         if (first < 0) {
           visit(cell_begin[grid.linear_index(first + grid.counts[0], cell_y, cell_z)],
                 cell_begin[grid.linear_index(grid.counts[0] - 1, cell_y, cell_z) + 1],
-                Vector3d{-grid.period.x, shift_y, shift_z});
+                Vector3d{-grid.period.x, shift_y, shift_z},
+                CellCoordinates{first + grid.counts[0], cell_y, cell_z});
         }
         if (last >= grid.counts[0]) {
           visit(cell_begin[grid.linear_index(0, cell_y, cell_z)],
                 cell_begin[grid.linear_index(last - grid.counts[0], cell_y, cell_z) + 1],
-                Vector3d{grid.period.x, shift_y, shift_z});
+                Vector3d{grid.period.x, shift_y, shift_z}, CellCoordinates{0, cell_y, cell_z});
         }
       }
     }

@@ -1,4 +1,5 @@
-// The CPU backend: OpenMP loops around the shared HOSTDEVICE physics (compute_fluid_rates and the
+// The CPU backend: OpenMP loops around the shared HOSTDEVICE physics (the pair terms of
+// compute_fluid_rates, evaluated after a vectorised candidate filter: candidate_filter.hpp; the
 // integrator updates). Particles are re-sorted by cell once per step. With particle shifting
 // (shifting.hpp) the pass before the position update (symplectic: the half-step pass; Verlet:
 // the step's only pass) also sums grad C and div r, and the update adds the shift. With
@@ -10,6 +11,7 @@
 #include <type_traits>
 
 #include "solver/backend/backend.hpp"
+#include "solver/backend/openmp/candidate_filter.hpp"
 #include "solver/backend/openmp/openmp_rigid_bodies.hpp"
 #include "solver/backend/particle_checks.hpp"
 #include "solver/backend/time_step_choice.hpp"
@@ -62,7 +64,12 @@ void apply_permutation(std::vector<T>& values, const std::vector<std::uint32_t>&
 
 class OpenmpBackend final : public Backend {
  public:
-  explicit OpenmpBackend(const SolverSettings& settings) : settings_(settings) {}
+  explicit OpenmpBackend(const SolverSettings& settings) : settings_(settings) {
+    for (int axis = 0; axis < 3; ++axis) {
+      if (settings.grid.search_range[axis] > 2)  // the candidate filter's run list holds k <= 2
+        throw std::invalid_argument("CellDivisions must be 1 or 2");
+    }
+  }
 
   std::string name() const override {
     return "openmp (" + std::to_string(omp_get_max_threads()) + " threads)";
@@ -98,9 +105,12 @@ class OpenmpBackend final : public Backend {
   double bytes_per_particle() const override {
     // id, kind, position, velocity, density, pressure, start state, rates, cell, permutation.
     double bytes = 4 + 4 + 24 + 12 + 4 + 4 + (24 + 12 + 4) + (12 + 4 + 4) + 4 + 4 + 1;
+    // Not reordered: the sorted cell and the pre-filter's copy (cell-relative float position,
+    // cell x index, fluid mask, 32-byte neighbour record).
+    const double filter_bytes = 4 + 12 + 4 + 4 + 32;
     if (settings_.step_algorithm == StepAlgorithm::verlet) bytes += 16;
-    const double shift_bytes = shifting() ? 12 : 0;  // shift velocity (not reordered)
-    return bytes * 2.0 + shift_bytes;                // reorder scratch doubles the peak
+    const double shift_bytes = shifting() ? 12 : 0;   // shift velocity (not reordered)
+    return bytes * 2.0 + shift_bytes + filter_bytes;  // reorder scratch doubles the peak
   }
 
   StepReport step(double time, std::uint64_t step_index) override {
@@ -140,6 +150,11 @@ class OpenmpBackend final : public Backend {
     apply_permutation(state_.previous_velocity, permutation_, kept, scratch_vector3f_);
     apply_permutation(state_.previous_density, permutation_, kept, scratch_float_);
     drop_.assign(kept, 0);
+    sorted_cell_.resize(kept);
+    const std::int64_t kept_count = static_cast<std::int64_t>(kept);
+#pragma omp parallel for schedule(static)
+    for (std::int64_t j = 0; j < kept_count; ++j)
+      sorted_cell_[j] = cell_of_particle_[permutation_[j]];
     if (bodies_.moving()) bodies_.index_members(state_);
     // Cells holding fluid, for skipping dry wall particles.
     cell_has_fluid_.assign(cell_count, 0);
@@ -171,6 +186,8 @@ class OpenmpBackend final : public Backend {
       const float density = state_.density[i];
       pressure_term_[i] = model.equation_of_state.pressure(density) / (density * density);
     }
+    local_positions_.refresh(state_.position, state_.velocity, state_.density, pressure_term_,
+                             state_.kind, sorted_cell_, settings_.grid);
 
     const HostParticleView view{state_.position.data(), state_.velocity.data(),
                                 state_.density.data(),  pressure_term_.data(),
@@ -181,6 +198,7 @@ class OpenmpBackend final : public Backend {
     if (contacts) bodies_.count_pass(view, walker);
     const DemModel dem = bodies_.system().dem_model();
     const float body_particle_mass = model.boundary_particle_mass;
+    const bool gamma_is_seven = model.equation_of_state.gamma_is_seven;
     double maximum_force = 0.0;
     double maximum_viscous_rate = 0.0;
     double contact_time_step = 1e300;
@@ -201,8 +219,13 @@ class OpenmpBackend final : public Backend {
         // only fluid): skip the walk.
         if (type == ParticleType::fluid ||
             any_flagged_cell_around(settings_.grid, state_.position[i], cell_has_fluid_.data())) {
-          rates = compute_fluid_rates<kShifting, kTensile>(static_cast<std::uint32_t>(i), view,
-                                                           walker, model, kernel);
+          if (gamma_is_seven) {
+            rates = compute_fluid_rates_filtered<kShifting, kTensile, TaitExponent::seven>(
+                static_cast<std::uint32_t>(i), view, walker, local_positions_, model, kernel);
+          } else {
+            rates = compute_fluid_rates_filtered<kShifting, kTensile, TaitExponent::any>(
+                static_cast<std::uint32_t>(i), view, walker, local_positions_, model, kernel);
+          }
         }
         if constexpr (kShifting) {
           shift_velocity_[i] = type == ParticleType::fluid
@@ -468,6 +491,8 @@ class OpenmpBackend final : public Backend {
   std::vector<Vector3f> start_velocity_;
   std::vector<float> start_density_;
   std::vector<std::uint32_t> cell_of_particle_;
+  std::vector<std::uint32_t> sorted_cell_;  // cell of each particle after the sort
+  CellLocalPositions local_positions_;      // float copy for the candidate pre-filter
   std::vector<std::uint32_t> permutation_;
   std::vector<std::uint32_t> cell_begin_;
   std::vector<std::uint32_t> scratch_u32_;

@@ -9,6 +9,10 @@
 
 namespace scree {
 
+// What a caller knows of gamma at compile time: `seven` drops the general powf branch, so that a
+// loop over pairs can be vectorised (the CPU backend's pair loop); `any` tests gamma_is_seven.
+enum class TaitExponent : int { any = 0, seven = 1 };
+
 struct TaitEquationOfState {
   float reference_density;  // rho0
   float gamma;
@@ -38,9 +42,10 @@ struct TaitEquationOfState {
     return b_coefficient * (powf(ratio, gamma) - 1.0f);
   }
 
+  template <TaitExponent kExponent = TaitExponent::any>
   SCREE_HOSTDEVICE SCREE_FORCEINLINE float sound_speed(float density) const {
     const float ratio = density * inverse_reference_density;
-    if (gamma_is_seven) {
+    if (kExponent == TaitExponent::seven || gamma_is_seven) {
       const float ratio2 = ratio * ratio;
       return reference_sound_speed * ratio2 * ratio;
     }
@@ -48,9 +53,10 @@ struct TaitEquationOfState {
   }
 
   // c(rho)^2 = c0^2 (rho/rho0)^(gamma-1) = dP/drho.
+  template <TaitExponent kExponent = TaitExponent::any>
   SCREE_HOSTDEVICE SCREE_FORCEINLINE float sound_speed_squared(float density) const {
     const float ratio = density * inverse_reference_density;
-    if (gamma_is_seven) {
+    if (kExponent == TaitExponent::seven || gamma_is_seven) {
       const float ratio2 = ratio * ratio;
       return reference_sound_speed * reference_sound_speed * ratio2 * ratio2 * ratio2;
     }

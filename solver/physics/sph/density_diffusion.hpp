@@ -35,6 +35,7 @@ struct DensityDiffusionModel {
 
   // The pair's contribution to D_a; `position_dot_gradient` is r_ab . grad_a W_ab and
   // `inverse_softened_distance` is 1 / (r_ab^2 + eta^2).
+  template <TaitExponent kExponent = TaitExponent::any>
   SCREE_HOSTDEVICE SCREE_FORCEINLINE float rate(const Vector3f& r_ab, float density_a,
                                                 float density_b,
                                                 const TaitEquationOfState& equation_of_state,
@@ -43,8 +44,8 @@ struct DensityDiffusionModel {
     float difference = density_b - density_a;
     if (type == DensityDiffusion::fourtakas) {
       const float mean_density = 0.5f * (density_a + density_b);
-      difference -= hydrostatic_difference(r_ab, mean_density,
-                                           equation_of_state.sound_speed_squared(mean_density));
+      difference -= hydrostatic_difference(
+          r_ab, mean_density, equation_of_state.sound_speed_squared<kExponent>(mean_density));
     }
     return -coefficient * difference * position_dot_gradient * inverse_softened_distance *
            neighbour_mass / density_b;

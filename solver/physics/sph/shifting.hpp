@@ -41,14 +41,15 @@ struct ShiftingSums {
   bool blocked = false;                                  // nobound: a wall neighbour
 };
 
-// One neighbour's terms: `volume_b` = m_b / rho_b, grad_a W_ab = gradient_factor r_ab and
-// `position_dot_gradient` = r_ab . grad_a W_ab.
-SCREE_HOSTDEVICE SCREE_FORCEINLINE void add_shifting_pair(ShiftingSums& sums, float volume_b,
-                                                          const Vector3f& r_ab,
-                                                          float gradient_factor,
-                                                          float position_dot_gradient) {
-  sums.concentration_gradient += (volume_b * gradient_factor) * r_ab;
-  sums.position_divergence -= volume_b * position_dot_gradient;
+// One neighbour's terms of grad C_a and div r_a: `volume_b` = m_b / rho_b,
+// grad_a W_ab = gradient_factor r_ab and `position_dot_gradient` = r_ab . grad_a W_ab.
+struct ShiftingPairTerms {
+  Vector3f concentration_gradient;  // V_b grad_a W_ab
+  float position_divergence;        // -V_b r_ab . grad_a W_ab
+};
+SCREE_HOSTDEVICE SCREE_FORCEINLINE ShiftingPairTerms shifting_pair_terms(
+    float volume_b, const Vector3f& r_ab, float gradient_factor, float position_dot_gradient) {
+  return {(volume_b * gradient_factor) * r_ab, -(volume_b * position_dot_gradient)};
 }
 
 // The shift velocity s_a = ShiftCoef h |u_a| f_FS grad C_a (m/s): delta r_a = s_a dt before the
