@@ -85,16 +85,19 @@ def compare(value, tolerance, comparison):
     raise ValueError(f"unknown comparison {comparison}")
 
 
-def evaluate_metrics(spec, values):
+def evaluate_metrics(spec, values, resolution=""):
+    """Each metric against its tolerance; an informative metric is reported, not required,
+    except at the resolutions its `required_at` lists."""
     metrics, passed = [], True
     for metric in spec["metrics"]:
         value = values.get(metric["name"])
         ok = compare(value, metric["tolerance"], metric.get("comparison", "<="))
+        informative = bool(metric.get("informative", False)) and resolution not in metric.get("required_at", [])
         metrics.append({"name": metric["name"], "value": value, "tolerance": metric["tolerance"],
                         "comparison": metric.get("comparison", "<="), "pass": ok,
                         "unit": metric.get("unit", ""), "description": metric.get("description", ""),
-                        "informative": bool(metric.get("informative", False))})
-        if not ok and not metric.get("informative", False):
+                        "informative": informative})
+        if not ok and not informative:
             passed = False
     return metrics, passed
 
@@ -177,7 +180,7 @@ def run_resolution(spec, resolution, index, options, tools, context, variant=Non
 
 
 def finish_metrics(spec, record):
-    metrics, passed = evaluate_metrics(spec, record.get("values", {}))
+    metrics, passed = evaluate_metrics(spec, record.get("values", {}), record.get("resolution", ""))
     record["metrics"] = metrics
     headline = spec["error"]
     record["error"] = {"name": headline, "value": record.get("values", {}).get(headline)}
