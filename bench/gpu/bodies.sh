@@ -48,18 +48,11 @@ for label in without_bodies with_bodies; do
   cp "$work/run_$label/run.json" "$out/run_$label.json"
   cp "$work/phases_$label.txt" "$out/phases_$label.txt"
   bodies=$(grep -c '^\[body' "$work/$label/bodies.txt" 2>/dev/null || true)
-  python3 - "$label" "$out/run_$label.json" "$out/phases_$label.txt" "${bodies:-0}" \
-    >> "$out/table.txt" <<'PY'
+  shares=$(python3 bench/gpu/phase_shares.py "$out/phases_$label.txt")
+  python3 - "$label" "$out/run_$label.json" "$shares" "${bodies:-0}" >> "$out/table.txt" <<'PY'
 import json, sys
-label, run_file, phase_file, bodies = sys.argv[1:5]
+label, run_file, shares, bodies = sys.argv[1:5]
 run = json.load(open(run_file))
-phases = []
-for line in open(phase_file):
-    if line.startswith("#"): continue
-    name, seconds, share = line.split()
-    phases.append((float(share), name))
-phases.sort(reverse=True)
-shares = " ".join(f"{name} {100 * share:.1f}%" for share, name in phases)
 steps = run["steps_this_run"]
 print(f"{label:<15} {run['particles_initial']:>10} {bodies:>6} {steps:>5} "
       f"{run['loop_seconds']:>8.3f} {1e3 * run['loop_seconds'] / steps:>8.2f} "

@@ -79,17 +79,11 @@ for k in "${!dps[@]}"; do
   [ -f "$work/run_$dp/run.json" ] || { status=1; continue; }
   { echo "== dp $dp ($label) run.json"; cat "$work/run_$dp/run.json"; echo "== dp $dp phases";
     cat "$work/phases_$dp.txt"; } >> "$out/details.txt"
-  python3 - "$dp" "$work/run_$dp/run.json" "$work/phases_$dp.txt" "$label" >> "$out/table.txt" <<'PY'
+  shares=$(python3 bench/gpu/phase_shares.py "$work/phases_$dp.txt")
+  python3 - "$dp" "$work/run_$dp/run.json" "$shares" "$label" >> "$out/table.txt" <<'PY'
 import json, sys
-dp, run_file, phase_file, label = sys.argv[1:5]
+dp, run_file, shares, label = sys.argv[1:5]
 run = json.load(open(run_file))
-phases = []
-for line in open(phase_file):
-    if line.startswith("#"): continue
-    name, seconds, share = line.split()
-    phases.append((float(share), name))
-phases.sort(reverse=True)
-shares = " ".join(f"{name} {100 * share:.1f}%" for share, name in phases)
 print(f"{dp:>6} {run['particles_initial']:>10} {run['steps_this_run']:>5} {run['loop_seconds']:>8.3f} "
       f"{run['particle_steps_per_second']:>10.4g} {run['bytes_per_particle']:>6.1f}  "
       f"{label + ': ' if label != 'this' else ''}{shares}")
