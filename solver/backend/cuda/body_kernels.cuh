@@ -14,6 +14,7 @@
 #include "solver/backend/cuda/step_kernels.cuh"
 #include "solver/physics/bodies/body_loads.hpp"
 #include "solver/physics/bodies/rigid_body_motion.hpp"
+#include "solver/physics/dem/contact_candidates.hpp"
 #include "solver/physics/dem/dem_contacts.hpp"
 
 namespace scree::cuda {
@@ -44,6 +45,65 @@ struct BodyArrays {
   std::uint32_t count = 0;
 };
 
+// The contact candidates of the members (physics/dem/contact_candidates.hpp): compressed rows
+// [begin[m], begin[m+1]) of particle slots and periodic images, each member's position when they
+// were gathered, and a device flag, 1 while every member is within kCandidateMargin dp of it
+// (then the contact passes scan the candidates, else they walk the cells: the same result).
+struct CandidateArrays {
+  const std::uint32_t* __restrict__ begin = nullptr;  // member_count + 1
+  std::uint32_t* __restrict__ particles = nullptr;
+  std::uint8_t* __restrict__ images = nullptr;
+  Vector3d* __restrict__ built_at = nullptr;
+  std::uint32_t* valid = nullptr;
+  std::uint32_t capacity = 0;
+  Vector3d period;
+
+  __device__ __forceinline__ CandidateWalker walker(std::uint32_t member) const {
+    return {particles, images, begin[member], begin[member + 1], period};
+  }
+};
+
+// One thread per member: how many candidates it has (into counts[m]; counts[member_count] = 0,
+// so that the exclusive scan of counts gives the row starts and the total).
+__global__ void __launch_bounds__(kBlockSize)
+    candidate_count_kernel(DeviceParticleView particles, CellNeighbourWalker walker, DemModel model,
+                           MemberArrays members, std::uint32_t* __restrict__ counts) {
+  const std::uint32_t m = blockIdx.x * blockDim.x + threadIdx.x;
+  if (m > members.count) return;
+  std::uint32_t count = 0;
+  if (m < members.count && members.slot[m] != kNoSlot) {
+    for_each_contact_candidate(members.slot[m], particles, walker, model,
+                               [&](std::uint32_t, std::uint8_t) { ++count; });
+  }
+  counts[m] = count;
+}
+
+// One thread per member: its candidates written into its row, and where it stands now. When the
+// rows do not fit the capacity nothing is written and the flag stays 0 (the passes walk the
+// cells; the host grows the arrays from the total left in the counters).
+__global__ void __launch_bounds__(kBlockSize)
+    candidate_fill_kernel(DeviceParticleView particles, CellNeighbourWalker walker, DemModel model,
+                          MemberArrays members, CandidateArrays candidates,
+                          StepCounters* counters) {
+  const std::uint32_t m = blockIdx.x * blockDim.x + threadIdx.x;
+  const std::uint32_t total = candidates.begin[members.count];
+  if (m == 0) {
+    counters->contact_candidates = total;
+    *candidates.valid = total <= candidates.capacity ? 1u : 0u;
+  }
+  if (m >= members.count || total > candidates.capacity) return;
+  const std::uint32_t slot = members.slot[m];
+  if (slot == kNoSlot) return;
+  std::uint32_t next = candidates.begin[m];
+  for_each_contact_candidate(slot, particles, walker, model,
+                             [&](std::uint32_t j, std::uint8_t image) {
+                               candidates.particles[next] = j;
+                               candidates.images[next] = image;
+                               ++next;
+                             });
+  candidates.built_at[m] = particles.position(slot);
+}
+
 // After each sort: member -> particle slot (the slots were set to kNoSlot before).
 __global__ void member_slots_kernel(const std::uint32_t* __restrict__ kinds,
                                     const std::uint32_t* __restrict__ ids, std::uint32_t count,
@@ -60,12 +120,15 @@ __global__ void member_slots_kernel(const std::uint32_t* __restrict__ kinds,
 // (OpenmpRigidBodies::count_pass).
 __global__ void __launch_bounds__(kBlockSize)
     contact_count_kernel(DeviceParticleView particles, CellNeighbourWalker walker, DemModel model,
-                         MemberArrays members) {
+                         MemberArrays members, CandidateArrays candidates) {
   const std::uint32_t m = blockIdx.x * blockDim.x + threadIdx.x;
   if (m >= members.count) return;
   const std::uint32_t slot = members.slot[m];
   DemContactCount count;
-  if (slot != kNoSlot) count = count_dem_contacts(slot, particles, walker, model);
+  if (slot != kNoSlot) {
+    count = *candidates.valid ? count_dem_contacts(slot, particles, candidates.walker(m), model)
+                              : count_dem_contacts(slot, particles, walker, model);
+  }
   members.contact_weight[m] = count.touching;
   members.near_weight[m] = count.near;
 }
@@ -85,8 +148,8 @@ struct MinimumOperation {
 // OpenmpRigidBodies::contact_pass).
 __global__ void __launch_bounds__(kBlockSize)
     member_pass_kernel(DeviceParticleView particles, CellNeighbourWalker walker, DemModel model,
-                       MemberArrays members, const float4* __restrict__ rates,
-                       float body_particle_mass, bool contacts,
+                       MemberArrays members, CandidateArrays candidates,
+                       const float4* __restrict__ rates, float body_particle_mass, bool contacts,
                        const ContactRecord* __restrict__ history_in,
                        ContactRecord* __restrict__ history_out, float spring_dt, float commit_dt,
                        StepCounters* counters) {
@@ -112,8 +175,12 @@ __global__ void __launch_bounds__(kBlockSize)
       if (contacts) {
         const std::size_t first = static_cast<std::size_t>(m) * kContactCapacity;
         const DemParticleResult result =
-            compute_dem_contacts(slot, particles, walker, model, history_in + first,
-                                 history_out + first, spring_dt, commit_dt);
+            *candidates.valid
+                ? compute_dem_contacts(slot, particles, candidates.walker(m), model,
+                                       history_in + first, history_out + first, spring_dt,
+                                       commit_dt)
+                : compute_dem_contacts(slot, particles, walker, model, history_in + first,
+                                       history_out + first, spring_dt, commit_dt);
         members.contact_force[m] = result.force;
         members.contact_weight[m] = result.contact_weight;
         time_step = result.time_step;
@@ -243,10 +310,12 @@ __global__ void body_full_kernel(const RigidBodyState* start, const RigidBodySta
 
 // One thread per member: the body particle placed where its body is, with the rigid velocity
 // (density kept), periodic axes wrapped; `check`: then the particle checks of the step's end.
+// A member further than kCandidateMargin dp from where the candidates were gathered clears
+// their flag.
 __global__ void place_members_kernel(const RigidBodyState* __restrict__ states,
-                                     MemberArrays members, const std::uint32_t* __restrict__ kinds,
-                                     ParticleLimits limits, bool check,
-                                     Vector3d* __restrict__ positions,
+                                     MemberArrays members, CandidateArrays candidates, float dp,
+                                     const std::uint32_t* __restrict__ kinds, ParticleLimits limits,
+                                     bool check, Vector3d* __restrict__ positions,
                                      float4* __restrict__ velocity_density,
                                      std::uint8_t* __restrict__ flags, StepCounters* counters) {
   const std::uint32_t m = blockIdx.x * blockDim.x + threadIdx.x;
@@ -265,6 +334,8 @@ __global__ void place_members_kernel(const RigidBodyState* __restrict__ states,
   if (check) status = check_particle(limits, kind, position, velocity, density);
   positions[slot] = position;
   velocity_density[slot] = make_float4(velocity.x, velocity.y, velocity.z, density);
+  if (*candidates.valid && !within_candidate_margin(position, candidates.built_at[m], dp))
+    *candidates.valid = 0u;
   if (check) record_status(status, slot, flags, counters);
 }
 

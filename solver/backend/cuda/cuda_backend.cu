@@ -147,7 +147,7 @@ class CudaBackend final : public Backend {
           "follows its predictor and corrector); change StepAlgorithm or set "
           "RigidAlgorithm=\"fixed\"");
     }
-    bodies_.load(system);
+    bodies_.load(system, settings_.grid.period);
   }
   void store_bodies(bodies::BodySystem& system) const override { bodies_.store(system); }
 
@@ -367,6 +367,8 @@ class CudaBackend final : public Backend {
     SCREE_CUDA_CHECK_LAUNCH("rates_kernel");
     cuda::StepCounters maxima{};
     download(&maxima, counters_.data(), 1);
+    bodies_.fit_candidates(maxima.contact_candidates, view(position_, velocity_density_), walker,
+                           counters_.data());
     timer_.mark("rates");
     const double dt = choose_time_step(
         settings_, {maxima.maximum_force, maxima.maximum_viscous_rate}, time, report);
@@ -439,6 +441,8 @@ class CudaBackend final : public Backend {
                        body_particle_mass, counters_.data());
     cuda::StepCounters maxima{};
     download(&maxima, counters_.data(), 1);
+    bodies_.fit_candidates(maxima.contact_candidates, view(position_, velocity_density_), walker,
+                           counters_.data());
     timer_.mark("rates");
     double dt = choose_time_step(settings_, {maxima.maximum_force, maxima.maximum_viscous_rate},
                                  time, report);

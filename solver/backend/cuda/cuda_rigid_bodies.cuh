@@ -7,7 +7,9 @@
 
 #include <cuda_runtime.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <cub/device/device_scan.cuh>
 #include <string>
 #include <utility>
 #include <vector>
@@ -19,21 +21,30 @@
 
 namespace scree::cuda {
 
-// Device bytes per body particle and per body (what CudaRigidBodies allocates).
+// Contact candidates allocated per body particle at first; the arrays grow when a step needs more.
+inline constexpr std::size_t kInitialCandidatesPerMember = 16;
+inline constexpr std::size_t kBytesPerCandidate = sizeof(std::uint32_t) + sizeof(std::uint8_t);
+
+// Device bytes per body particle and per body (what CudaRigidBodies allocates at first).
 inline constexpr std::size_t kBytesPerMember =
     sizeof(Vector3f) /* offset */ + sizeof(std::uint32_t) /* slot */ +
     2 * sizeof(Vector3f) /* fluid, contact force */ + 2 * sizeof(float) /* weights */ +
-    2 * kContactCapacity * sizeof(ContactRecord) /* springs in, out */;
+    2 * kContactCapacity * sizeof(ContactRecord) /* springs in, out */ +
+    2 * sizeof(std::uint32_t) /* candidate counts, row starts */ +
+    sizeof(Vector3d) /* position at the gathering */ +
+    kInitialCandidatesPerMember * kBytesPerCandidate;
 inline constexpr std::size_t kBytesPerBody =
     4 * sizeof(RigidBodyState) /* start, half, end, sub-step */ + sizeof(RigidBodyInertia) +
     2 * sizeof(BodyLoad) + 5 * sizeof(float) + 2 * sizeof(std::uint32_t);
 
 class CudaRigidBodies {
  public:
-  // Uploads the system (only moving bodies need the device; fixed ones are walls).
-  void load(const bodies::BodySystem& system) {
+  // Uploads the system (only moving bodies need the device; fixed ones are walls). `period`:
+  // the domain's extent per axis (the periodic images of the contact candidates).
+  void load(const bodies::BodySystem& system, const Vector3d& period) {
     release();
     system_ = system;
+    period_ = period;
     moving_ = system_.body_count() > 0 && system_.algorithm != bodies::RigidAlgorithm::fixed;
     if (!moving_) return;
     const std::size_t members = system_.member_count();
@@ -48,6 +59,15 @@ class CudaRigidBodies {
       member_near_.allocate(members, &bytes_);
       history_in_.allocate(members * kContactCapacity, &bytes_);
       history_out_.allocate(members * kContactCapacity, &bytes_);
+      candidate_counts_.allocate(members + 1, &bytes_);
+      candidate_begin_.allocate(members + 1, &bytes_);
+      candidate_built_at_.allocate(members, &bytes_);
+      candidate_valid_.allocate(1, &bytes_);
+      allocate_candidates(members * kInitialCandidatesPerMember);
+      std::size_t scan_bytes = 0;
+      SCREE_CUDA_CHECK(cub::DeviceScan::ExclusiveSum(nullptr, scan_bytes, candidate_counts_.data(),
+                                                     candidate_begin_.data(), members + 1));
+      candidate_scan_scratch_.allocate(scan_bytes, &bytes_);
       for (auto* states : {&start_, &half_, &end_, &substep_})
         states->allocate(body_count, &bytes_);
       inertia_.allocate(body_count, &bytes_);
@@ -92,6 +112,7 @@ class CudaRigidBodies {
     SCREE_CUDA_CHECK(cudaMemset(member_weight_.data(), 0, member_weight_.bytes()));
     SCREE_CUDA_CHECK(cudaMemset(member_near_.data(), 0, member_near_.bytes()));
     SCREE_CUDA_CHECK(cudaMemset(slots_.data(), 0xff, slots_.bytes()));
+    SCREE_CUDA_CHECK(cudaMemset(candidate_valid_.data(), 0, candidate_valid_.bytes()));
   }
 
   // The state, DEM loads and springs back into `system` (OpenmpBackend::store_bodies).
@@ -122,9 +143,11 @@ class CudaRigidBodies {
   std::uint32_t member_count() const { return static_cast<std::uint32_t>(system_.member_count()); }
   std::uint32_t body_count() const { return static_cast<std::uint32_t>(system_.body_count()); }
 
-  // After each sort.
+  // After each sort (the candidates, which name slots, are gathered again by the start pass).
   void index_members(const std::uint32_t* kinds, const std::uint32_t* ids, std::uint32_t count) {
     SCREE_CUDA_CHECK(cudaMemsetAsync(slots_.data(), 0xff, slots_.bytes()));
+    if (contacts())
+      SCREE_CUDA_CHECK(cudaMemsetAsync(candidate_valid_.data(), 0, sizeof(std::uint32_t)));
     if (count == 0) return;
     member_slots_kernel<<<block_count(count), kBlockSize>>>(
         kinds, ids, count, system_.first_member_id, member_count(), slots_.data());
@@ -139,19 +162,51 @@ class CudaRigidBodies {
   // weights of every member at `view`, then per body, and the masses per contact from them.
   void count_pass(const DeviceParticleView& view, const CellNeighbourWalker& walker) {
     if (member_count() == 0) return;
-    contact_count_kernel<<<block_count(member_count()), kBlockSize>>>(view, walker, dem_model(),
-                                                                      member_arrays());
+    contact_count_kernel<<<block_count(member_count()), kBlockSize>>>(
+        view, walker, dem_model(), member_arrays(), candidate_arrays());
     SCREE_CUDA_CHECK_LAUNCH("contact_count_kernel");
     const unsigned int blocks = (body_count() + kBodiesPerBlock - 1) / kBodiesPerBlock;
     body_masses_kernel<<<blocks, kBlockSize>>>(member_arrays(), body_arrays());
     SCREE_CUDA_CHECK_LAUNCH("body_masses_kernel");
   }
 
-  // The start pass's member half: fluid forces from the rates, and (with contacts) the count
-  // pass and the DEM at the start state, springs not advanced, nothing committed.
+  // The contact candidates of every member at `view` (after the sort): counts, their scan, the
+  // rows; the total lands in the step's counters.
+  void gather_candidates(const DeviceParticleView& view, const CellNeighbourWalker& walker,
+                         StepCounters* counters) {
+    if (member_count() == 0) return;
+    const std::uint32_t members = member_count();
+    candidate_count_kernel<<<block_count(members + 1), kBlockSize>>>(
+        view, walker, dem_model(), member_arrays(), candidate_counts_.data());
+    SCREE_CUDA_CHECK_LAUNCH("candidate_count_kernel");
+    std::size_t scan_bytes = candidate_scan_scratch_.bytes();
+    SCREE_CUDA_CHECK(cub::DeviceScan::ExclusiveSum(candidate_scan_scratch_.data(), scan_bytes,
+                                                   candidate_counts_.data(),
+                                                   candidate_begin_.data(), members + 1));
+    candidate_fill_kernel<<<block_count(members), kBlockSize>>>(
+        view, walker, dem_model(), member_arrays(), candidate_arrays(), counters);
+    SCREE_CUDA_CHECK_LAUNCH("candidate_fill_kernel");
+  }
+
+  // After the start pass's counters are read: when the candidates did not fit (that pass walked
+  // the cells), the arrays grow by a quarter more than needed and are gathered again at `view`
+  // (the start state, still in place), so the rest of the step scans them.
+  void fit_candidates(std::uint32_t total, const DeviceParticleView& view,
+                      const CellNeighbourWalker& walker, StepCounters* counters) {
+    if (!contacts() || total <= candidate_particles_.size()) return;
+    allocate_candidates(static_cast<std::size_t>(total) + total / 4);
+    gather_candidates(view, walker, counters);
+  }
+
+  // The start pass's member half: fluid forces from the rates, and (with contacts) the
+  // candidates, the count pass and the DEM at the start state, springs not advanced, nothing
+  // committed.
   void start_pass(const DeviceParticleView& view, const CellNeighbourWalker& walker,
                   const float4* rates, float body_particle_mass, StepCounters* counters) {
-    if (contacts()) count_pass(view, walker);
+    if (contacts()) {
+      gather_candidates(view, walker, counters);
+      count_pass(view, walker);
+    }
     launch_member_pass(view, walker, rates, body_particle_mass, contacts(), 0.0f, -1.0f, counters);
   }
 
@@ -194,8 +249,8 @@ class CudaRigidBodies {
              StepCounters* counters) {
     if (member_count() == 0) return;
     place_members_kernel<<<block_count(member_count()), kBlockSize>>>(
-        states(pose), member_arrays(), kinds, limits, check, positions, velocity_density, flags,
-        counters);
+        states(pose), member_arrays(), candidate_arrays(), system_.dem_model().contact_distance,
+        kinds, limits, check, positions, velocity_density, flags, counters);
     SCREE_CUDA_CHECK_LAUNCH("place_members_kernel");
   }
 
@@ -244,8 +299,8 @@ class CudaRigidBodies {
                           float spring_dt, float commit_dt, StepCounters* counters) {
     if (member_count() == 0) return;
     member_pass_kernel<<<block_count(member_count()), kBlockSize>>>(
-        view, walker, dem_model(), member_arrays(), rates, body_particle_mass, contacts,
-        history_in_.data(), history_out_.data(), spring_dt, commit_dt, counters);
+        view, walker, dem_model(), member_arrays(), candidate_arrays(), rates, body_particle_mass,
+        contacts, history_in_.data(), history_out_.data(), spring_dt, commit_dt, counters);
     SCREE_CUDA_CHECK_LAUNCH("member_pass_kernel");
   }
 
@@ -268,6 +323,38 @@ class CudaRigidBodies {
   MemberArrays member_arrays() const {
     return {slots_.data(),         offsets_.data(),     fluid_force_.data(), contact_force_.data(),
             member_weight_.data(), member_near_.data(), member_count()};
+  }
+
+  CandidateArrays candidate_arrays() const {
+    return {candidate_begin_.data(),
+            candidate_particles_.data(),
+            candidate_images_.data(),
+            candidate_built_at_.data(),
+            candidate_valid_.data(),
+            static_cast<std::uint32_t>(candidate_particles_.size()),
+            period_};
+  }
+
+  // The candidate rows with room for `capacity` candidates, after a check of the free memory.
+  void allocate_candidates(std::size_t capacity) {
+    candidate_particles_.release();
+    candidate_images_.release();
+    std::size_t free_bytes = 0, total_bytes = 0;
+    SCREE_CUDA_CHECK(cudaMemGetInfo(&free_bytes, &total_bytes));
+    const std::size_t need = capacity * kBytesPerCandidate;
+    const std::size_t reserve = std::max<std::size_t>(total_bytes / 50, std::size_t{256} << 20);
+    if (need + reserve > free_bytes) {
+      char text[512];
+      std::snprintf(text, sizeof(text),
+                    "GPU out of memory: %zu DEM contact candidates of %u body particles need "
+                    "%.2f GiB but %.2f GiB are free; run fewer bodies, coarsen dp or run on the "
+                    "CPU backend",
+                    capacity, member_count(), need / (1024.0 * 1024 * 1024),
+                    free_bytes / (1024.0 * 1024 * 1024));
+      throw CudaOutOfMemoryError(text, 0);
+    }
+    candidate_particles_.allocate(capacity, &bytes_);
+    candidate_images_.allocate(capacity, &bytes_);
   }
 
   BodyArrays body_arrays() const {
@@ -298,6 +385,12 @@ class CudaRigidBodies {
     time_step_mass_.release();
     history_in_.release();
     history_out_.release();
+    for (auto* buffer :
+         {&candidate_counts_, &candidate_begin_, &candidate_particles_, &candidate_valid_})
+      buffer->release();
+    candidate_images_.release();
+    candidate_built_at_.release();
+    candidate_scan_scratch_.release();
     for (auto* states : {&start_, &half_, &end_, &substep_}) states->release();
     inertia_.release();
     fluid_load_.release();
@@ -308,6 +401,7 @@ class CudaRigidBodies {
   }
 
   bodies::BodySystem system_;  // host copy: what the device does not change
+  Vector3d period_{0.0, 0.0, 0.0};
   bool moving_ = false;
   std::size_t bytes_ = 0;
   DeviceBuffer<Vector3f> offsets_, fluid_force_, contact_force_;
@@ -315,6 +409,10 @@ class CudaRigidBodies {
   DeviceBuffer<float> member_weight_, member_near_, body_weight_, mass_per_contact_;
   DeviceBuffer<float> body_near_, time_step_mass_;
   DeviceBuffer<ContactRecord> history_in_, history_out_;
+  DeviceBuffer<std::uint32_t> candidate_counts_, candidate_begin_, candidate_particles_;
+  DeviceBuffer<std::uint32_t> candidate_valid_;
+  DeviceBuffer<std::uint8_t> candidate_images_, candidate_scan_scratch_;
+  DeviceBuffer<Vector3d> candidate_built_at_;
   DeviceBuffer<RigidBodyState> start_, half_, end_, substep_;
   DeviceBuffer<RigidBodyInertia> inertia_;
   DeviceBuffer<BodyLoad> fluid_load_, contact_load_;

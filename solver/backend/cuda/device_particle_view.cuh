@@ -62,7 +62,7 @@ struct StepCounters {
   std::uint32_t flagged;            // particles that left the domain or the density range
   std::uint32_t first_non_finite;   // lowest index with a NaN/Inf state (n when none)
   float minimum_contact_time_step;  // min over body particles of the DEM bound (positive)
-  std::uint32_t unused;
+  std::uint32_t contact_candidates;  // candidates gathered at the step's start (all members)
   unsigned long long contact_overflow;  // contacts beyond kContactCapacity in this step
 };
 

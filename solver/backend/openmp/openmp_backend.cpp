@@ -241,8 +241,8 @@ class OpenmpBackend final : public Backend {
           bodies_.fluid_force[member] = body_particle_mass * rates.acceleration;
           if (contacts) {
             const DemParticleResult result = compute_dem_contacts(
-                static_cast<std::uint32_t>(i), view, walker, dem, bodies_.history_in(member),
-                bodies_.history_out(member), spring_dt, commit_dt);
+                static_cast<std::uint32_t>(i), view, bodies_.candidate_walker(member), dem,
+                bodies_.history_in(member), bodies_.history_out(member), spring_dt, commit_dt);
             bodies_.contact_force[member] = result.force;
             bodies_.contact_weight[member] = result.contact_weight;
             if (result.time_step < contact_time_step) contact_time_step = result.time_step;

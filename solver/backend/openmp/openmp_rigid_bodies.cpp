@@ -32,6 +32,7 @@ void OpenmpRigidBodies::index_members(const ParticleState& state) {
     const std::uint32_t member = state.id[i] - first;
     if (member < members) member_slot_[member] = static_cast<std::uint32_t>(i);
   }
+  candidates_valid_ = false;
 }
 
 void OpenmpRigidBodies::update_masses_per_contact() {
@@ -97,10 +98,13 @@ std::vector<BodyLoad> OpenmpRigidBodies::total_loads(const std::vector<BodyLoad>
 }
 
 void OpenmpRigidBodies::place_particles(const std::vector<RigidBodyState>& states,
-                                        ParticleState& state) const {
+                                        ParticleState& state) {
   const std::int64_t bodies = static_cast<std::int64_t>(system_.body_count());
   const ParticleLimits limits = make_particle_limits(settings_);
-#pragma omp parallel for schedule(dynamic, 16)
+  const float dp = system_.dem_model().contact_distance;
+  const bool check_candidates = candidates_valid_;
+  int moved_beyond = 0;
+#pragma omp parallel for schedule(dynamic, 16) reduction(| : moved_beyond)
   for (std::int64_t b = 0; b < bodies; ++b) {
     const RigidBodyState& body = states[b];
     for (std::uint32_t m = system_.member_begin[b]; m < system_.member_begin[b + 1]; ++m) {
@@ -112,8 +116,11 @@ void OpenmpRigidBodies::place_particles(const std::vector<RigidBodyState>& state
       wrap_or_check_axis(position.z, limits.domain_min.z, limits.domain_max.z, limits.periodic[2]);
       state.position[slot] = position;
       state.velocity[slot] = pose.velocity;
+      if (check_candidates && !within_candidate_margin(position, candidate_built_at_[m], dp))
+        moved_beyond = 1;
     }
   }
+  if (moved_beyond) candidates_valid_ = false;
 }
 
 }  // namespace scree

@@ -12,6 +12,7 @@
 #include "solver/bodies/body_system.hpp"
 #include "solver/particles/particle_state.hpp"
 #include "solver/physics/bodies/rigid_body_motion.hpp"
+#include "solver/physics/dem/contact_candidates.hpp"
 #include "solver/physics/dem/dem_contacts.hpp"
 
 namespace scree {
@@ -28,7 +29,8 @@ class OpenmpRigidBodies {
   std::size_t body_count() const { return system_.body_count(); }
   int substeps_max() const { return system_.substeps_max; }
 
-  // After each sort: the particle slot of every body particle.
+  // After each sort: the particle slot of every body particle (the contact candidates, which
+  // name slots, are gathered again).
   void index_members(const ParticleState& state);
   std::uint32_t member_of(std::uint32_t id) const { return id - system_.first_member_id; }
   const std::vector<std::uint32_t>& member_slots() const { return member_slot_; }
@@ -59,18 +61,68 @@ class OpenmpRigidBodies {
                                     const Vector3f& gravity) const;
 
   // Moves the body particles (slots from index_members) to their bodies at `states`, with the
-  // rigid velocities; wraps periodic axes.
-  void place_particles(const std::vector<RigidBodyState>& states, ParticleState& state) const;
+  // rigid velocities; wraps periodic axes. Gives up the contact candidates once a body particle
+  // has moved further than kCandidateMargin dp from where they were gathered.
+  void place_particles(const std::vector<RigidBodyState>& states, ParticleState& state);
+
+  // The contact candidates (physics/dem/contact_candidates.hpp), gathered again when the sort or
+  // a body's motion has made them stale; every contact evaluation calls this first.
+  template <class View, class Walker>
+  void ensure_candidates(const View& view, const Walker& walker) {
+    if (candidates_valid_) return;
+    const DemModel model = system_.dem_model();
+    const std::int64_t members = static_cast<std::int64_t>(member_slot_.size());
+    candidate_begin_.assign(members + 1, 0);
+    candidate_built_at_.resize(members);
+#pragma omp parallel for schedule(dynamic, 64)
+    for (std::int64_t m = 0; m < members; ++m) {
+      const std::uint32_t slot = member_slot_[m];
+      std::uint32_t count = 0;
+      for_each_contact_candidate(slot, view, walker, model,
+                                 [&](std::uint32_t, std::uint8_t) { ++count; });
+      candidate_begin_[m + 1] = count;
+      candidate_built_at_[m] = view.position(slot);
+    }
+    for (std::int64_t m = 0; m < members; ++m) candidate_begin_[m + 1] += candidate_begin_[m];
+    candidate_particles_.resize(candidate_begin_[members]);
+    candidate_images_.resize(candidate_begin_[members]);
+#pragma omp parallel for schedule(dynamic, 64)
+    for (std::int64_t m = 0; m < members; ++m) {
+      std::uint32_t next = candidate_begin_[m];
+      for_each_contact_candidate(member_slot_[m], view, walker, model,
+                                 [&](std::uint32_t j, std::uint8_t image) {
+                                   candidate_particles_[next] = j;
+                                   candidate_images_[next] = image;
+                                   ++next;
+                                 });
+    }
+    candidates_valid_ = true;
+    ++candidate_builds_;
+  }
+  // The walker of member m's contacts: its candidates.
+  CandidateWalker candidate_walker(std::uint32_t member) const {
+    return {candidate_particles_.data(), candidate_images_.data(), candidate_begin_[member],
+            candidate_begin_[member + 1], settings_.grid.period};
+  }
+  // How often the candidates were gathered (once per fluid step unless bodies move fast).
+  std::uint64_t candidate_builds() const {
+    return candidate_builds_;
+  }
+  std::size_t candidate_count() const {
+    return candidate_particles_.size();
+  }
 
   // The contact weights of every body particle, then per body, and the masses per contact from
   // them: the first half of each contact evaluation (count_dem_contacts).
   template <class View, class Walker>
   void count_pass(const View& view, const Walker& walker) {
+    ensure_candidates(view, walker);
     const DemModel model = system_.dem_model();
     const std::int64_t members = static_cast<std::int64_t>(member_slot_.size());
 #pragma omp parallel for schedule(dynamic, 64)
     for (std::int64_t m = 0; m < members; ++m) {
-      const DemContactCount count = count_dem_contacts(member_slot_[m], view, walker, model);
+      const DemContactCount count = count_dem_contacts(
+          member_slot_[m], view, candidate_walker(static_cast<std::uint32_t>(m)), model);
       contact_weight[m] = count.touching;
       near_weight[m] = count.near;
     }
@@ -89,9 +141,10 @@ class OpenmpRigidBodies {
 #pragma omp parallel for schedule(dynamic, 64) reduction(+ : dropped)
     for (std::int64_t m = 0; m < members; ++m) {
       const std::uint32_t slot = member_slot_[m];
+      const auto member = static_cast<std::uint32_t>(m);
       const DemParticleResult result =
-          compute_dem_contacts(slot, view, walker, model, history_in(static_cast<std::uint32_t>(m)),
-                               history_out(static_cast<std::uint32_t>(m)), spring_dt, commit_dt);
+          compute_dem_contacts(slot, view, candidate_walker(member), model, history_in(member),
+                               history_out(member), spring_dt, commit_dt);
       contact_force[m] = result.force;
       contact_weight[m] = result.contact_weight;
       dropped += result.overflow;
@@ -105,6 +158,12 @@ class OpenmpRigidBodies {
   SolverSettings settings_;
   std::vector<std::uint32_t> member_slot_;
   std::vector<ContactRecord> next_contacts_;
+  std::vector<std::uint32_t> candidate_begin_;  // per member, into the two arrays below
+  std::vector<std::uint32_t> candidate_particles_;
+  std::vector<std::uint8_t> candidate_images_;
+  std::vector<Vector3d> candidate_built_at_;  // each member's position at the gathering
+  bool candidates_valid_ = false;
+  std::uint64_t candidate_builds_ = 0;
 };
 
 }  // namespace scree
