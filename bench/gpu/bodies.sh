@@ -7,7 +7,9 @@
 #   build/gencase/scree-gencase bench/gpu/dambreak3d_debris.xml /tmp/debris_case
 #   bench/gpu/pack_case.sh /tmp/debris_case build-gpu/bodies/dambreak3d_debris
 # Usage (GPU machine, repository root): bench/gpu/bodies.sh [build folder] [steps]
-# Environment: OUT (logs and table, default out/gpu-bodies), SCREE_BENCH_WORK (scratch).
+# Environment: OUT (logs and table, default out/gpu-bodies), SCREE_BENCH_WORK (scratch),
+#   SCREE_BENCH_BASELINE (another scree-solver, e.g. built at an earlier commit: the case with rocks
+#   runs with it too, as with_bodies_baseline).
 set -uo pipefail
 cd "$(dirname "$0")/../.."
 build=${1:-build-gpu}
@@ -39,15 +41,23 @@ PY
   status=1
 
 : > "$out/table.txt"
-for label in without_bodies with_bodies; do
+labels=(without_bodies with_bodies)
+[ -n "${SCREE_BENCH_BASELINE:-}" ] && labels+=(with_bodies_baseline)
+for label in "${labels[@]}"; do
   echo "== $label: $steps steps"
-  SCREE_CUDA_PHASE_TIMES="$work/phases_$label.txt" "$build/solver/scree-solver" \
-    "$work/$label" "$work/run_$label" --backend gpu --max-steps "$steps" --quiet 2>&1 |
+  solver="$build/solver/scree-solver"
+  case_dir="$work/$label"
+  if [ "$label" = with_bodies_baseline ]; then
+    solver=$SCREE_BENCH_BASELINE
+    case_dir="$work/with_bodies"
+  fi
+  SCREE_CUDA_PHASE_TIMES="$work/phases_$label.txt" "$solver" \
+    "$case_dir" "$work/run_$label" --backend gpu --max-steps "$steps" --quiet 2>&1 |
     tail -3 | tee "$out/$label.log" || status=1
   [ -f "$work/run_$label/run.json" ] || { status=1; continue; }
   cp "$work/run_$label/run.json" "$out/run_$label.json"
   cp "$work/phases_$label.txt" "$out/phases_$label.txt"
-  bodies=$(grep -c '^\[body' "$work/$label/bodies.txt" 2>/dev/null || true)
+  bodies=$(grep -c '^\[body' "$case_dir/bodies.txt" 2>/dev/null || true)
   shares=$(python3 bench/gpu/phase_shares.py "$out/phases_$label.txt")
   python3 - "$label" "$out/run_$label.json" "$shares" "${bodies:-0}" >> "$out/table.txt" <<'PY'
 import json, sys
