@@ -107,12 +107,8 @@ struct CellNeighbourWalker {
   template <class Visit>
   SCREE_HOSTDEVICE SCREE_FORCEINLINE void for_each_segment(const Vector3d& position,
                                                            Visit&& visit) const {
-    const CellCoordinates centre = grid.cell_of(position);
-    const int low[3] = {-grid.search_range[0], -grid.search_range[1], -grid.search_range[2]};
-    const int high[3] = {grid.search_range[0], grid.search_range[1], grid.search_range[2]};
-    walk(centre, low, high,
-         [&](std::uint32_t begin, std::uint32_t end, const Vector3d& shift,
-             const CellCoordinates&) { visit(begin, end, shift); });
+    for_each_run(position, [&](std::uint32_t begin, std::uint32_t end, const Vector3d& shift,
+                               const CellCoordinates&) { visit(begin, end, shift); });
   }
 
   // The same walk, also telling each run's first cell: visit(begin, end, shift, first_cell),
