@@ -277,19 +277,29 @@ class CudaRigidBodies {
         cudaMemcpy(host.data(), device.data(), host.size() * sizeof(T), cudaMemcpyDeviceToHost));
   }
 
-  static void check_memory(std::size_t members, std::size_t body_count) {
-    const std::size_t need = members * kBytesPerMember + body_count * kBytesPerBody + (1 << 20);
+  // Free device memory, and what of it new buffers may take: the driver keeps 2 % of the card, at
+  // least 256 MiB (as plan_cuda_memory does).
+  struct DeviceMemory {
+    std::size_t free_bytes = 0, usable_bytes = 0;
+  };
+  static DeviceMemory device_memory() {
     std::size_t free_bytes = 0, total_bytes = 0;
     SCREE_CUDA_CHECK(cudaMemGetInfo(&free_bytes, &total_bytes));
     const std::size_t reserve = std::max<std::size_t>(total_bytes / 50, std::size_t{256} << 20);
-    if (need + reserve > free_bytes) {
+    return {free_bytes, free_bytes > reserve ? free_bytes - reserve : 0};
+  }
+
+  static void check_memory(std::size_t members, std::size_t body_count) {
+    const std::size_t need = members * kBytesPerMember + body_count * kBytesPerBody + (1 << 20);
+    const DeviceMemory memory = device_memory();
+    if (need > memory.usable_bytes) {
       char text[512];
       std::snprintf(text, sizeof(text),
                     "GPU out of memory: %zu bodies with %zu body particles need %.2f GiB "
                     "(%zu bytes per body particle, %zu per body) but %.2f GiB are free; run "
                     "fewer bodies, coarsen dp or run on the CPU backend",
                     body_count, members, need / (1024.0 * 1024 * 1024), kBytesPerMember,
-                    kBytesPerBody, free_bytes / (1024.0 * 1024 * 1024));
+                    kBytesPerBody, memory.free_bytes / (1024.0 * 1024 * 1024));
       throw CudaOutOfMemoryError(text, 0);
     }
   }
@@ -339,18 +349,16 @@ class CudaRigidBodies {
   void allocate_candidates(std::size_t capacity) {
     candidate_particles_.release();
     candidate_images_.release();
-    std::size_t free_bytes = 0, total_bytes = 0;
-    SCREE_CUDA_CHECK(cudaMemGetInfo(&free_bytes, &total_bytes));
     const std::size_t need = capacity * kBytesPerCandidate;
-    const std::size_t reserve = std::max<std::size_t>(total_bytes / 50, std::size_t{256} << 20);
-    if (need + reserve > free_bytes) {
+    const DeviceMemory memory = device_memory();
+    if (need > memory.usable_bytes) {
       char text[512];
       std::snprintf(text, sizeof(text),
                     "GPU out of memory: %zu DEM contact candidates of %u body particles need "
                     "%.2f GiB but %.2f GiB are free; run fewer bodies, coarsen dp or run on the "
                     "CPU backend",
                     capacity, member_count(), need / (1024.0 * 1024 * 1024),
-                    free_bytes / (1024.0 * 1024 * 1024));
+                    memory.free_bytes / (1024.0 * 1024 * 1024));
       throw CudaOutOfMemoryError(text, 0);
     }
     candidate_particles_.allocate(capacity, &bytes_);
