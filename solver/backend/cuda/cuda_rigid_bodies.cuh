@@ -67,7 +67,7 @@ class CudaRigidBodies {
       std::size_t scan_bytes = 0;
       SCREE_CUDA_CHECK(cub::DeviceScan::ExclusiveSum(nullptr, scan_bytes, candidate_counts_.data(),
                                                      candidate_begin_.data(), members + 1));
-      candidate_scan_scratch_.allocate(scan_bytes, &bytes_);
+      candidate_scan_scratch_.allocate(std::max<std::size_t>(scan_bytes, 1), &bytes_);
       for (auto* states : {&start_, &half_, &end_, &substep_})
         states->allocate(body_count, &bytes_);
       inertia_.allocate(body_count, &bytes_);
