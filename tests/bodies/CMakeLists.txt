@@ -31,3 +31,9 @@ if(TARGET scree_dem_validation)
     SOURCES ${PROJECT_SOURCE_DIR}/validation/dem/dem_validation_tests.cpp
     LIBRARIES scree_dem_validation TIMEOUT 900)
 endif()
+
+# The many-bodies benchmark (bench/bodies) shares this folder's scene builder; built with the
+# tests, never run by ctest.
+if(EXISTS ${PROJECT_SOURCE_DIR}/bench/bodies/CMakeLists.txt)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/bench/bodies ${CMAKE_BINARY_DIR}/bench/bodies)
+endif()
