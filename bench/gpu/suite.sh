@@ -40,6 +40,12 @@ wait $race; stamp "racecheck done (exit $?)"
 tail -20 "$out/racecheck.txt"
 
 stamp "bodies benchmark"
+# A baseline solver carried by bench/gpu/carry.sh runs the case with rocks too.
+if [ -z "${SCREE_BENCH_BASELINE:-}" ] && [ -f "$build/baseline/scree-solver.xz" ]; then
+  python3 -c "import lzma, shutil, sys; shutil.copyfileobj(lzma.open(sys.argv[1]), open(sys.argv[2], 'wb'))" \
+    "$build/baseline/scree-solver.xz" /tmp/scree-baseline-solver && chmod +x /tmp/scree-baseline-solver &&
+    export SCREE_BENCH_BASELINE=/tmp/scree-baseline-solver
+fi
 OUT="$out/bodies" bench/gpu/bodies.sh "$build" 100 > "$out/bodies.txt" 2>&1
 tail -7 "$out/bodies.txt"
 

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Gathers what bench/gpu/suite.sh needs on the GPU machine into one folder under the device
+# tool's 64 MiB carry limit: from the folder of bench/gpu/prepare.sh (binaries stripped), the case
+# with rocks packed by bench/gpu/pack_case.sh into <build>/bodies/dambreak3d_debris, and
+# optionally a baseline scree-solver (e.g. built at an earlier commit), xz-compressed, which
+# suite.sh unpacks and passes to bench/gpu/bodies.sh as SCREE_BENCH_BASELINE.
+# Usage: bench/gpu/carry.sh [build folder (build-gpu)] [carry folder (build-gpu-carry)] [baseline]
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+build=${1:-build-gpu}
+carry=${2:-build-gpu-carry}
+baseline=${3:-}
+rm -rf "$carry"
+mkdir -p "$carry/solver" "$carry/tests/gpu" "$carry/validation/dem"
+binaries=(solver/scree-solver tests/gpu/gpu_parity_tests tests/gpu/gpu_body_parity_tests
+  tests/gpu/gpu_memory_tests validation/scree-measure validation/dem/scree-validate-dem)
+for binary in "${binaries[@]}"; do
+  cp "$build/$binary" "$carry/$binary"
+  strip "$carry/$binary"
+done
+cp -r "$build/tools" "$carry/"
+strip "$carry/tools/scree-gencase"
+for optional in shared prebuilt.tar.xz bodies; do
+  [ -e "$build/$optional" ] && cp -r "$build/$optional" "$carry/"
+done
+if [ -n "$baseline" ]; then
+  mkdir -p "$carry/baseline"
+  strip -o "$carry/baseline/scree-solver" "$baseline"
+  xz -T"$(nproc)" -9 "$carry/baseline/scree-solver"
+fi
+bytes=$(du -sb "$carry" | cut -f1)
+echo "$carry: $bytes bytes ($(( bytes * 100 / (64 * 1024 * 1024) )) % of the 64 MiB carry limit)"
+[ "$bytes" -lt $((64 * 1024 * 1024)) ] || { echo "too large to carry: leave something out"; exit 1; }
