@@ -367,8 +367,6 @@ class CudaBackend final : public Backend {
     SCREE_CUDA_CHECK_LAUNCH("rates_kernel");
     cuda::StepCounters maxima{};
     download(&maxima, counters_.data(), 1);
-    bodies_.fit_candidates(maxima.contact_candidates, view(position_, velocity_density_), walker,
-                           counters_.data());
     timer_.mark("rates");
     const double dt = choose_time_step(
         settings_, {maxima.maximum_force, maxima.maximum_viscous_rate}, time, report);

@@ -97,19 +97,11 @@ class OpenmpRigidBodies {
                                  });
     }
     candidates_valid_ = true;
-    ++candidate_builds_;
   }
   // The walker of member m's contacts: its candidates.
   CandidateWalker candidate_walker(std::uint32_t member) const {
     return {candidate_particles_.data(), candidate_images_.data(), candidate_begin_[member],
             candidate_begin_[member + 1], settings_.grid.period};
-  }
-  // How often the candidates were gathered (once per fluid step unless bodies move fast).
-  std::uint64_t candidate_builds() const {
-    return candidate_builds_;
-  }
-  std::size_t candidate_count() const {
-    return candidate_particles_.size();
   }
 
   // The contact weights of every body particle, then per body, and the masses per contact from
@@ -163,7 +155,6 @@ class OpenmpRigidBodies {
   std::vector<std::uint8_t> candidate_images_;
   std::vector<Vector3d> candidate_built_at_;  // each member's position at the gathering
   bool candidates_valid_ = false;
-  std::uint64_t candidate_builds_ = 0;
 };
 
 }  // namespace scree
