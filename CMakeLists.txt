@@ -11,6 +11,7 @@ endif()
 option(SCREE_WITH_CUDA "Build the CUDA backend when nvcc is found" ON)
 option(SCREE_WITH_GEOMETRY "Build geometry/ and gencase mesh support (assimp, CGAL, OpenVDB)" ON)
 option(SCREE_WITH_POSTPROC "Build postproc (VTK)" ON)
+option(SCREE_WITH_MPI "Build the MPI domain decomposition when MPI is found (docs/distributed.md)" ON)
 option(SCREE_SOLVER_ONLY "Build only the solver (for machines with nothing but a compiler and CUDA)" OFF)
 option(SCREE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
@@ -51,6 +52,10 @@ if(NOT SCREE_SOLVER_ONLY)
 endif()
 
 find_package(OpenMP REQUIRED)
+# MPI for the domain decomposition (solver/distributed); a build without it runs one rank.
+if(SCREE_WITH_MPI)
+  find_package(MPI COMPONENTS CXX)
+endif()
 
 # CUDA backend: only when nvcc exists. The CPU backend never depends on it.
 set(SCREE_HAVE_CUDA OFF)

@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build ccache pkg-config git
-  catch2 libtinyxml2-dev libmuparser-dev zlib1g-dev libeigen3-dev
+  catch2 libtinyxml2-dev libmuparser-dev zlib1g-dev libeigen3-dev libopenmpi-dev openmpi-bin
   libassimp-dev libcgal-dev libgmp-dev libmpfr-dev
   libopenvdb-dev libboost-iostreams-dev libtbb-dev libblosc-dev
   libvtk9-dev gnuplot-nox python3-matplotlib python3-numpy

@@ -42,6 +42,16 @@ target_compile_options(scree_cpu_backend PRIVATE $<$<COMPILE_LANGUAGE:CXX>:-O3 -
   -ffp-contract=off -fno-math-errno -fno-trapping-math --param=max-unswitch-insns=2000
   --param=max-unswitch-level=5>)
 
+# Domain decomposition over MPI ranks (docs/distributed.md): the slab logic always, the exchange
+# where MPI is found (Open MPI from Debian; the GPU machine builds without it).
+add_library(scree_distributed STATIC distributed/slab_decomposition.cpp distributed/process_ranks.cpp)
+target_link_libraries(scree_distributed PUBLIC scree_physics)
+if(MPI_CXX_FOUND)
+  target_sources(scree_distributed PRIVATE distributed/mpi_rank_exchange.cpp)
+  target_link_libraries(scree_distributed PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(scree_distributed PUBLIC SCREE_HAVE_MPI=1)
+endif()
+
 # The solver application (time loop, frames, run.json) as a library for tests, plus the binary.
 add_library(scree_solver_app STATIC
   app/run_options.cpp
@@ -51,7 +61,7 @@ add_library(scree_solver_app STATIC
   app/disk_space_check.cpp
   app/simulation_run.cpp
   backend/backend_factory.cpp)
-target_link_libraries(scree_solver_app PUBLIC scree_cpu_backend)
+target_link_libraries(scree_solver_app PUBLIC scree_cpu_backend scree_distributed)
 if(SCREE_HAVE_CUDA AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/backend/cuda/CMakeLists.txt)
   add_subdirectory(backend/cuda)
   target_link_libraries(scree_solver_app PUBLIC scree_cuda_backend)

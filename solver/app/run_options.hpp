@@ -6,6 +6,10 @@
 
 namespace scree {
 
+namespace distributed {
+class ProcessRanks;  // solver/distributed/process_ranks.hpp
+}
+
 struct RunOptions {
   std::string case_directory;
   std::string output_directory;
@@ -16,6 +20,8 @@ struct RunOptions {
   std::uint64_t max_steps = 0;  // stop after this many steps (0: no limit)
   bool quiet = false;
   double progress_interval_seconds = 2.0;
+  // The ranks of an MPI launch (null or one rank: the run is this process's alone).
+  const distributed::ProcessRanks* ranks = nullptr;
 };
 
 // Parses argv; throws std::invalid_argument with usage text on bad input.

@@ -20,6 +20,7 @@ std::string format_run_summary(const RunSummary& s) {
   out << "  \"message\": " << json_string(s.message) << ",\n";
   out << "  \"case\": " << json_string(s.case_directory) << ",\n";
   out << "  \"backend\": " << json_string(s.backend) << ",\n";
+  out << "  \"ranks\": " << s.ranks << ",\n";
   out << "  \"particles_initial\": " << s.particles_initial << ",\n";
   out << "  \"particles_final\": " << s.particles_final << ",\n";
   out << "  \"particles_lost\": " << s.particles_lost << ",\n";

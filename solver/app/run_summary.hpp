@@ -11,6 +11,7 @@ struct RunSummary {
   std::string message;
   std::string case_directory;
   std::string backend;
+  int ranks = 1;  // MPI ranks of the run (docs/distributed.md)
   std::uint64_t particles_initial = 0;
   std::uint64_t particles_final = 0;
   std::uint64_t particles_lost = 0;

@@ -20,9 +20,12 @@
 #include "solver/app/state_frames.hpp"
 #include "solver/backend/backend.hpp"
 #include "solver/backend/backend_factory.hpp"
+#include "solver/backend/rank_exchange.hpp"
 #include "solver/bodies/body_system.hpp"
+#include "solver/distributed/process_ranks.hpp"
 #include "solver/io/atomic_file.hpp"
 #include "solver/io/case_directory.hpp"
+#include "solver/physics/dem/contact_candidates.hpp"
 #include "solver/physics/particle_kind.hpp"
 
 namespace scree {
@@ -173,7 +176,7 @@ class LostParticleLog {
 
 }  // namespace
 
-RunResult run_simulation(const RunOptions& options, std::ostream& log) {
+RunResult run_simulation(const RunOptions& options, std::ostream& main_log) {
   const auto wall_start = Clock::now();
   // From here on SIGINT/SIGTERM end the run at the next step with a final frame.
   stop_signal.store(0);
@@ -193,18 +196,36 @@ RunResult run_simulation(const RunOptions& options, std::ostream& log) {
   io::CaseParameters parameters = case_data.parameters;
   if (options.time_max > 0) parameters.time_max = options.time_max;
   const SolverSettings settings = make_solver_settings(parameters);
+  bodies::BodySystem body_system = bodies::make_body_system(case_data);
+  const bool with_bodies = body_system.body_count() > 0;
+
+  // Several ranks (docs/distributed.md): each advances its part of the domain; rank 0 alone
+  // writes (frames gather every rank's particles) and logs.
+  const double support = 2.0 * settings.smoothing_length;  // both kernels reach 2h
+  const double contact_reach =
+      with_bodies ? candidate_search_radius(body_system.contact_distance) : 0.0;
+  std::unique_ptr<RankExchange> exchange;
+  if (options.ranks && options.ranks->rank_count() > 1)
+    exchange = options.ranks->make_exchange(settings.grid, halo_width(support, contact_reach));
+  const bool writer = !exchange || exchange->rank() == 0;
+  std::ostringstream silent;
+  std::ostream& log = writer ? main_log : silent;
+  // Every rank at the same point before rank 0 goes on writing.
+  auto all_ranks_here = [&] {
+    double ready = 1.0;
+    if (exchange) exchange->maximum(&ready, 1);
+  };
 
   const fs::path output(options.output_directory);
   const fs::path frames_folder = output / "frames";
   std::error_code error;
-  fs::create_directories(frames_folder, error);
+  if (writer) fs::create_directories(frames_folder, error);
   if (error) {
     throw std::runtime_error("cannot create output folder '" + frames_folder.string() +
                              "': " + error.message());
   }
+  all_ranks_here();
   LostParticleLog lost_log(output / "lost_particles.csv");
-  bodies::BodySystem body_system = bodies::make_body_system(case_data);
-  const bool with_bodies = body_system.body_count() > 0;
   const BodyPoseLog pose_log(output / "body_poses.csv");
 
   ParticleState state;
@@ -233,8 +254,11 @@ RunResult run_simulation(const RunOptions& options, std::ostream& log) {
       throw std::runtime_error("--restart: no complete frame in '" + frames_folder.string() +
                                "'; run without --restart to start from the case");
     }
-    lost_log.truncate_after(counters.time);
-    if (with_bodies) pose_log.truncate_after(counters.time);
+    all_ranks_here();  // every rank has read the frame before rank 0 trims the logs
+    if (writer) {
+      lost_log.truncate_after(counters.time);
+      if (with_bodies) pose_log.truncate_after(counters.time);
+    }
   } else {
     if (!existing_frames.empty()) {
       throw std::runtime_error("output folder '" + output.string() +
@@ -246,11 +270,18 @@ RunResult run_simulation(const RunOptions& options, std::ostream& log) {
     for (const std::uint32_t kind : state.kind) counters.fluid_initial += is_fluid(kind) ? 1 : 0;
   }
   summary.particles_initial = counters.particles_initial;
+  all_ranks_here();  // every rank has looked for frames before rank 0 writes one
 
   std::unique_ptr<Backend> backend = make_backend(options.backend, settings);
+  if (exchange) {
+    backend->join_ranks(*exchange, std::max(support, contact_reach));
+    state = exchange->select_part(state);
+  }
   backend->load_bodies(body_system);
   backend->load(state);
   summary.backend = backend->name();
+  summary.ranks = exchange ? exchange->rank_count() : 1;
+  if (exchange) summary.backend += " x " + std::to_string(summary.ranks) + " ranks";
   summary.bytes_per_particle = backend->bytes_per_particle();
 
   // The bodies' state and springs travel in each frame (restart), their poses in body_poses.csv.
@@ -259,15 +290,18 @@ RunResult run_simulation(const RunOptions& options, std::ostream& log) {
     backend->store_bodies(body_system);
     bodies::add_body_fields(body_system, frame);
   };
+  // Collective on several ranks (add_bodies gathers the springs); rank 0 writes.
   auto write_frame_now = [&](const ParticleState& current) {
     io::Frame frame = frame_from_state(current, settings);
     put_counters(frame, counters);
     add_bodies(frame);
+    if (!writer) return;
     io::write_frame((frames_folder / io::frame_file_name(counters.frame_index)).string(), frame);
     if (with_bodies) pose_log.append(counters.time, body_system);
     lost_log.flush();
-    ++summary.frames_written;
+    ++summary.frames_written;  // rank 0's count
   };
+  if (exchange) backend->store(state);  // every rank's part, on rank 0
   {
     // Before the first frame and step: stop now if the frames would not fit on the disk.
     io::Frame sample = frame_from_state(state, settings);
@@ -277,8 +311,10 @@ RunResult run_simulation(const RunOptions& options, std::ostream& log) {
         frames_to_write(counters.time, parameters.time_max, parameters.time_out, !options.restart);
     // --max-steps N writes at most a frame per step, the final and the initial one.
     if (options.max_steps > 0) frames = std::min<std::uint64_t>(frames, options.max_steps + 2);
-    require_disk_space(output.string(), encoded_frame_bytes(sample), frames,
-                       available_disk_bytes(output.string()));
+    if (writer) {
+      require_disk_space(output.string(), encoded_frame_bytes(sample), frames,
+                         available_disk_bytes(output.string()));
+    }
   }
   if (!options.restart) write_frame_now(state);
 
@@ -295,15 +331,20 @@ RunResult run_simulation(const RunOptions& options, std::ostream& log) {
 
   while (counters.time < time_max * (1.0 - 1e-12)) {
     if (options.max_steps > 0 && steps_this_run >= options.max_steps) break;
-    if (stop_signal.load() != 0) {
+    double stop = static_cast<double>(stop_signal.load());
+    if (exchange) exchange->maximum(&stop, 1);  // a signal on any rank stops them all together
+    if (stop != 0.0) {
+      const int signal_number = static_cast<int>(stop);
       result.status = "interrupted";
       result.exit_code = 3;
       result.message = std::string("stopped by ") +
-                       (stop_signal.load() == SIGINT ? "SIGINT" : "SIGTERM") +
+                       (signal_number == SIGINT ? "SIGINT" : "SIGTERM") +
                        " at t = " + std::to_string(counters.time) + " s; continue with --restart";
       break;
     }
-    particle_steps += static_cast<double>(backend->particle_count());
+    double stepped = static_cast<double>(backend->particle_count());
+    if (exchange) exchange->sum(&stepped, 1);
+    particle_steps += stepped;
     const StepReport report = backend->step(counters.time, counters.step);
     counters.time += report.time_step;
     ++counters.step;
@@ -360,11 +401,11 @@ RunResult run_simulation(const RunOptions& options, std::ostream& log) {
         io::Frame frame = frame_from_state(current, settings);
         put_counters(frame, counters);
         add_bodies(frame);
-        io::write_frame((output / "failure.bin").string(), frame);
+        if (writer) io::write_frame((output / "failure.bin").string(), frame);
       } catch (const std::exception& ignored) {
         log << "could not write failure.bin: " << ignored.what() << "\n";
       }
-      lost_log.flush();
+      if (writer) lost_log.flush();
       break;
     }
 
@@ -401,7 +442,7 @@ RunResult run_simulation(const RunOptions& options, std::ostream& log) {
     backend->store(state);
     write_frame_now(state);
   }
-  lost_log.flush();
+  if (writer) lost_log.flush();
 
   backend->store(state);
   summary.status = result.status;
@@ -420,7 +461,8 @@ RunResult run_simulation(const RunOptions& options, std::ostream& log) {
   summary.particle_steps_per_second = loop_seconds > 0 ? particle_steps / loop_seconds : 0.0;
   summary.peak_resident_bytes = peak_resident_bytes();
   summary.wall_seconds = std::chrono::duration<double>(Clock::now() - wall_start).count();
-  io::write_file_atomically((output / "run.json").string(), format_run_summary(summary));
+  if (writer)
+    io::write_file_atomically((output / "run.json").string(), format_run_summary(summary));
 
   log << result.status << ": t = " << counters.time << " s, " << counters.step << " steps, "
       << summary.frames_written << " frames, " << counters.lost_total << " particles lost, "

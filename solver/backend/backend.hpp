@@ -3,6 +3,7 @@
 #pragma once
 
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,8 @@
 #include "solver/particles/particle_state.hpp"
 
 namespace scree {
+
+class RankExchange;  // rank_exchange.hpp
 
 struct StepReport {
   double time_step = 0.0;          // the dt that was used
@@ -44,6 +47,13 @@ class Backend {
   virtual StepReport step(double time, std::uint64_t step_index) = 0;
   // Bytes of working memory per particle (host for OpenMP, device for CUDA).
   virtual double bytes_per_particle() const = 0;
+  // Domain decomposition (rank_exchange.hpp): from the next load on, this backend advances one
+  // rank's part of the domain and exchanges with the other ranks through `exchange`; `reach` is
+  // the interaction radius (m) the halo was sized for. Throws when the backend cannot.
+  virtual void join_ranks(RankExchange& /*exchange*/, double /*reach*/) {
+    throw std::runtime_error(
+        "the " + name() + " backend runs on one rank only; run several ranks with --backend cpu");
+  }
 };
 
 std::unique_ptr<Backend> make_openmp_backend(const SolverSettings& settings);

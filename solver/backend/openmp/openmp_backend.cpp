@@ -4,16 +4,21 @@
 // (shifting.hpp) the pass before the position update (symplectic: the half-step pass; Verlet:
 // the step's only pass) also sums grad C and div r, and the update adds the shift. With
 // TensileCorrection > 0 every pass adds Monaghan's artificial stress (tensile_correction.hpp).
+// On several ranks (rank_exchange.hpp) each step starts with the exchange of migrants and halo;
+// the halo particles are advanced with the others but enter no check, bound or body load.
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 #include <type_traits>
 
 #include "solver/backend/backend.hpp"
 #include "solver/backend/openmp/candidate_filter.hpp"
 #include "solver/backend/openmp/openmp_rigid_bodies.hpp"
 #include "solver/backend/particle_checks.hpp"
+#include "solver/backend/rank_exchange.hpp"
 #include "solver/backend/time_step_choice.hpp"
 #include "solver/integrators/symplectic.hpp"
 #include "solver/integrators/time_step.hpp"
@@ -82,6 +87,15 @@ class OpenmpBackend final : public Backend {
       state_.previous_density = state_.density;
     }
     drop_.assign(state_.size(), 0);
+    halo_.assign(state_.size(), 0);
+  }
+
+  void join_ranks(RankExchange& exchange, double reach) override {
+    exchange_ = &exchange;
+    // Per step a particle may move an eighth of the reach (halo_width's motion allowance covers
+    // the two passes).
+    motion_limit_ = 0.125 * reach;
+    bodies_.join_ranks(exchange);
   }
 
   void load_bodies(const bodies::BodySystem& system) override {
@@ -95,12 +109,30 @@ class OpenmpBackend final : public Backend {
     bodies_.load(system, settings_);
   }
   void store_bodies(bodies::BodySystem& system) const override {
-    if (bodies_.body_count() > 0) system = bodies_.system();
+    if (bodies_.body_count() == 0) return;
+    system = bodies_.system();
+    if (exchange_) exchange_->gather_springs(system.contacts, bodies_.owned_members());
   }
 
-  // Without the particles flagged by the last step's checks (they leave at the next sort).
-  void store(ParticleState& state) const override { state = without_flagged(state_, drop_); }
-  std::size_t particle_count() const override { return state_.size(); }
+  // Without the particles flagged by the last step's checks (they leave at the next sort); on
+  // several ranks without the halo, every rank's particles on rank 0.
+  void store(ParticleState& state) const override {
+    if (!exchange_) {
+      state = without_flagged(state_, drop_);
+      return;
+    }
+    std::vector<std::uint8_t> left_out(state_.size());
+    for (std::size_t i = 0; i < state_.size(); ++i) left_out[i] = drop_[i] | halo_[i];
+    state = without_flagged(state_, left_out);
+    exchange_->gather_particles(state);
+  }
+  // The particles this rank advances for the run (its halo aside).
+  std::size_t particle_count() const override {
+    if (!exchange_) return state_.size();
+    std::size_t owned = 0;
+    for (const std::uint8_t in_halo : halo_) owned += in_halo ? 0 : 1;
+    return owned;
+  }
 
   double bytes_per_particle() const override {
     // id, kind, position, velocity, density, pressure, start state, rates, cell, permutation.
@@ -115,6 +147,16 @@ class OpenmpBackend final : public Backend {
 
   StepReport step(double time, std::uint64_t step_index) override {
     StepReport report;
+    if (exchange_) {
+      bodies::BodySystem& system = bodies_.system();
+      MemberSprings springs;
+      if (bodies_.contacts()) {
+        springs = {system.contacts.data(), system.first_member_id,
+                   static_cast<std::uint32_t>(system.member_count())};
+      }
+      exchange_->exchange(state_, halo_, drop_, springs);
+      drop_.assign(state_.size(), 0);
+    }
     sort_by_cell(report);
     FluidModel model = settings_.model;
     model.gravity = gravity_at(settings_, time);
@@ -125,6 +167,7 @@ class OpenmpBackend final : public Backend {
       step_verlet(model, time, step_index, report);
     }
     check_particles(time + report.time_step, report);
+    if (exchange_) exchange_->combine_report(report);
     return report;
   }
 
@@ -149,13 +192,14 @@ class OpenmpBackend final : public Backend {
     apply_permutation(state_.density, permutation_, kept, scratch_float_);
     apply_permutation(state_.previous_velocity, permutation_, kept, scratch_vector3f_);
     apply_permutation(state_.previous_density, permutation_, kept, scratch_float_);
+    apply_permutation(halo_, permutation_, kept, scratch_u8_);
     drop_.assign(kept, 0);
     sorted_cell_.resize(kept);
     const std::int64_t kept_count = static_cast<std::int64_t>(kept);
 #pragma omp parallel for schedule(static)
     for (std::int64_t j = 0; j < kept_count; ++j)
       sorted_cell_[j] = cell_of_particle_[permutation_[j]];
-    if (bodies_.moving()) bodies_.index_members(state_);
+    if (bodies_.moving()) bodies_.index_members(state_, halo_);
     // Cells holding fluid, for skipping dry wall particles.
     cell_has_fluid_.assign(cell_count, 0);
     for (std::size_t j = 0; j < kept; ++j) {
@@ -214,6 +258,7 @@ class OpenmpBackend final : public Backend {
     reduction(+ : overflow)
       for (std::int64_t i = 0; i < n; ++i) {
         const ParticleType type = particle_type(state_.kind[i]);
+        const bool owned = halo_[i] == 0;  // halo particles bound nothing
         ParticleRates rates{{0.0f, 0.0f, 0.0f}, 0.0f, 0.0f, {}};
         // A solid particle with no fluid in the cells around it has zero SPH rates (solids see
         // only fluid): skip the walk.
@@ -234,12 +279,12 @@ class OpenmpBackend final : public Backend {
                                    : Vector3f{0.0f, 0.0f, 0.0f};
         }
         density_rate_[i] = rates.density_rate;
-        if (rates.maximum_viscous_rate > maximum_viscous_rate)
+        if (owned && rates.maximum_viscous_rate > maximum_viscous_rate)
           maximum_viscous_rate = rates.maximum_viscous_rate;
         if (type == ParticleType::body && moving_bodies) {
           const std::uint32_t member = bodies_.member_of(state_.id[i]);
           bodies_.fluid_force[member] = body_particle_mass * rates.acceleration;
-          if (contacts) {
+          if (contacts && owned) {
             const DemParticleResult result = compute_dem_contacts(
                 static_cast<std::uint32_t>(i), view, bodies_.candidate_walker(member), dem,
                 bodies_.history_in(member), bodies_.history_out(member), spring_dt, commit_dt);
@@ -253,7 +298,7 @@ class OpenmpBackend final : public Backend {
         }
         acceleration_[i] = type == ParticleType::fluid ? rates.acceleration : Vector3f{0, 0, 0};
         const double force = norm(acceleration_[i]);
-        if (force > maximum_force) maximum_force = force;
+        if (owned && force > maximum_force) maximum_force = force;
       }
     };
     const auto h = static_cast<float>(settings_.smoothing_length);
@@ -281,18 +326,47 @@ class OpenmpBackend final : public Backend {
     return {{maximum_force, maximum_viscous_rate}, contact_time_step};
   }
 
+  // On several ranks: every rank's bounds of the pass, so that all take the same step.
+  PassLimits combined(PassLimits limits) const {
+    if (!exchange_) return limits;
+    double maxima[2] = {limits.fluid.maximum_force_per_mass, limits.fluid.maximum_viscous_rate};
+    exchange_->maximum(maxima, 2);
+    exchange_->minimum(&limits.contact_time_step, 1);
+    return {{maxima[0], maxima[1]}, limits.contact_time_step};
+  }
+
+  // On several ranks: stops the run when a particle would move further in this step than the
+  // halo allows for (the halo was sized for interaction radius / 8 per step).
+  void check_motion_within_halo(double dt) const {
+    if (!exchange_) return;
+    const std::int64_t n = static_cast<std::int64_t>(state_.size());
+    double fastest = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : fastest)
+    for (std::int64_t i = 0; i < n; ++i) {
+      if (halo_[i] == 0) fastest = std::max(fastest, static_cast<double>(norm(state_.velocity[i])));
+    }
+    exchange_->maximum(&fastest, 1);
+    if (fastest * dt > motion_limit_) {
+      throw std::runtime_error(
+          "a particle moves " + std::to_string(fastest * dt) + " m in one step at " +
+          std::to_string(fastest) + " m/s, more than the " + std::to_string(motion_limit_) +
+          " m the halo between ranks allows; lower CFLnumber or run on one rank");
+    }
+  }
+
   void step_symplectic(const FluidModel& model, double time, StepReport& report) {
     const std::size_t count = state_.size();
     const std::int64_t n = static_cast<std::int64_t>(count);
-    const PassLimits limits = compute_rates(model, 0.0f, -1.0f, &report);
+    const PassLimits limits = combined(compute_rates(model, 0.0f, -1.0f, &report));
     double dt = choose_time_step(settings_, limits.fluid, time, report);
     const bool moving_bodies = bodies_.moving();
     const bool contacts = bodies_.contacts();
     int substeps = 1;
     std::vector<RigidBodyState> body_start;
     std::vector<BodyLoad> fluid_loads, contact_loads;
+    if (contacts) dt = limit_for_contacts(dt, limits.contact_time_step, substeps, report);
+    check_motion_within_halo(dt);
     if (moving_bodies) {
-      if (contacts) dt = limit_for_contacts(dt, limits.contact_time_step, substeps, report);
       body_start = bodies_.system().states;
       bodies_.sum_loads(body_start, true, contacts, fluid_loads, contact_loads);
       if (!contacts) contact_loads.assign(bodies_.body_count(), BodyLoad{});
@@ -423,7 +497,9 @@ class OpenmpBackend final : public Backend {
     const std::int64_t n = static_cast<std::int64_t>(state_.size());
     const bool with_shifting = shifting();
     const double dt = choose_time_step(
-        settings_, compute_rates(model, 0.0f, -1.0f, nullptr, with_shifting).fluid, time, report);
+        settings_, combined(compute_rates(model, 0.0f, -1.0f, nullptr, with_shifting)).fluid, time,
+        report);
+    check_motion_within_halo(dt);
     const float rho0 = model.equation_of_state.reference_density;
     const bool decoupling =
         (step_index + 1) % static_cast<std::uint64_t>(settings_.verlet_steps) == 0;
@@ -452,6 +528,7 @@ class OpenmpBackend final : public Backend {
     const ParticleLimits limits = make_particle_limits(settings_);
 #pragma omp parallel for schedule(static) reduction(+ : flagged) reduction(min : first_non_finite)
     for (std::int64_t i = 0; i < n; ++i) {
+      if (halo_[i]) continue;  // the owner checks it
       const ParticleStatus status = check_particle(limits, state_.kind[i], state_.position[i],
                                                    state_.velocity[i], state_.density[i]);
       if (status == ParticleStatus::non_finite) {
@@ -482,6 +559,9 @@ class OpenmpBackend final : public Backend {
   ParticleState state_;
   OpenmpRigidBodies bodies_;
   std::vector<std::uint8_t> drop_;
+  std::vector<std::uint8_t> halo_;    // 1: a copy of another rank's particle (several ranks)
+  RankExchange* exchange_ = nullptr;  // several ranks (rank_exchange.hpp)
+  double motion_limit_ = 0.0;         // m per step a particle may move (several ranks)
   std::vector<std::uint8_t> cell_has_fluid_;
   std::vector<float> pressure_term_;  // P / rho^2 per particle, for the momentum equation
   std::vector<Vector3f> acceleration_;
@@ -496,6 +576,7 @@ class OpenmpBackend final : public Backend {
   std::vector<std::uint32_t> permutation_;
   std::vector<std::uint32_t> cell_begin_;
   std::vector<std::uint32_t> scratch_u32_;
+  std::vector<std::uint8_t> scratch_u8_;
   std::vector<Vector3d> scratch_vector3d_;
   std::vector<Vector3f> scratch_vector3f_;
   std::vector<float> scratch_float_;

@@ -19,24 +19,32 @@ void OpenmpRigidBodies::load(const bodies::BodySystem& system, const SolverSetti
   contact_weight.assign(members, 0.0f);
   near_weight.assign(members, 0.0f);
   next_contacts_ = system_.contacts;
-  member_slot_.assign(members, 0);
+  member_slot_.assign(members, kAbsent);
+  member_owned_.assign(members, 0);
 }
 
-void OpenmpRigidBodies::index_members(const ParticleState& state) {
+void OpenmpRigidBodies::index_members(const ParticleState& state,
+                                      const std::vector<std::uint8_t>& halo) {
   const std::int64_t count = static_cast<std::int64_t>(state.size());
   const std::uint32_t first = system_.first_member_id;
   const std::uint32_t members = static_cast<std::uint32_t>(member_slot_.size());
+  std::fill(member_slot_.begin(), member_slot_.end(), kAbsent);
+  std::fill(member_owned_.begin(), member_owned_.end(), std::uint8_t{0});
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < count; ++i) {
     if (particle_type(state.kind[i]) != ParticleType::body) continue;
     const std::uint32_t member = state.id[i] - first;
-    if (member < members) member_slot_[member] = static_cast<std::uint32_t>(i);
+    if (member < members) {
+      member_slot_[member] = static_cast<std::uint32_t>(i);
+      member_owned_[member] = halo.empty() || halo[i] == 0 ? 1 : 0;
+    }
   }
   candidates_valid_ = false;
 }
 
 void OpenmpRigidBodies::update_masses_per_contact() {
   const std::int64_t bodies = static_cast<std::int64_t>(system_.body_count());
+  std::vector<double> sums(2 * bodies);  // per body: contact weight, near weight
 #pragma omp parallel for schedule(dynamic, 16)
   for (std::int64_t b = 0; b < bodies; ++b) {
     double weight = 0.0, near = 0.0;
@@ -44,6 +52,13 @@ void OpenmpRigidBodies::update_masses_per_contact() {
       weight += contact_weight[m];
       near += near_weight[m];
     }
+    sums[2 * b] = weight;
+    sums[2 * b + 1] = near;
+  }
+  if (exchange_) exchange_->sum(sums.data(), sums.size());
+  for (std::int64_t b = 0; b < bodies; ++b) {
+    const double weight = sums[2 * b];
+    const double near = sums[2 * b + 1];
     system_.contact_weight[b] = static_cast<float>(weight);
     system_.near_weight[b] = static_cast<float>(near);
     system_.mass_per_contact[b] = body_mass_per_contact(system_.inertia[b].mass, weight);
@@ -57,12 +72,15 @@ void OpenmpRigidBodies::sum_loads(const std::vector<RigidBodyState>& states, boo
   const std::int64_t bodies = static_cast<std::int64_t>(system_.body_count());
   fluid_loads.resize(bodies);
   contact_loads.resize(bodies);
+  constexpr int kSums = 13;  // fluid force, torque; contact force, torque; contact weight
+  std::vector<double> sums(kSums * bodies);
 #pragma omp parallel for schedule(dynamic, 16)
   for (std::int64_t b = 0; b < bodies; ++b) {
     Vector3d fluid_force_sum{0, 0, 0}, fluid_torque{0, 0, 0};
     Vector3d contact_force_sum{0, 0, 0}, contact_torque{0, 0, 0};
     double weight = 0.0;
     for (std::uint32_t m = system_.member_begin[b]; m < system_.member_begin[b + 1]; ++m) {
+      if (!member_owned_[m]) continue;  // another rank's (or absent)
       const Vector3d arm = member_arm(states[b].orientation, system_.member_offsets[m]);
       if (with_fluid) {
         const Vector3d force = to_double(fluid_force[m]);
@@ -76,6 +94,22 @@ void OpenmpRigidBodies::sum_loads(const std::vector<RigidBodyState>& states, boo
         weight += contact_weight[m];
       }
     }
+    double* sum = sums.data() + kSums * b;
+    const Vector3d parts[4] = {fluid_force_sum, fluid_torque, contact_force_sum, contact_torque};
+    for (int k = 0; k < 4; ++k) {
+      sum[3 * k] = parts[k].x;
+      sum[3 * k + 1] = parts[k].y;
+      sum[3 * k + 2] = parts[k].z;
+    }
+    sum[12] = weight;
+  }
+  if (exchange_) exchange_->sum(sums.data(), sums.size());
+  for (std::int64_t b = 0; b < bodies; ++b) {
+    const double* sum = sums.data() + kSums * b;
+    const Vector3d fluid_force_sum{sum[0], sum[1], sum[2]}, fluid_torque{sum[3], sum[4], sum[5]};
+    const Vector3d contact_force_sum{sum[6], sum[7], sum[8]};
+    const Vector3d contact_torque{sum[9], sum[10], sum[11]};
+    const double weight = sum[12];
     if (with_fluid) fluid_loads[b] = {fluid_force_sum, fluid_torque};
     if (with_contacts) {
       contact_loads[b] = {contact_force_sum, contact_torque};
@@ -109,6 +143,7 @@ void OpenmpRigidBodies::place_particles(const std::vector<RigidBodyState>& state
     const RigidBodyState& body = states[b];
     for (std::uint32_t m = system_.member_begin[b]; m < system_.member_begin[b + 1]; ++m) {
       const std::uint32_t slot = member_slot_[m];
+      if (slot == kAbsent) continue;  // in another rank's part
       const MemberPose pose = rigid_member_pose(body, system_.member_offsets[m]);
       Vector3d position = pose.position;
       wrap_or_check_axis(position.x, limits.domain_min.x, limits.domain_max.x, limits.periodic[0]);

@@ -2,12 +2,15 @@
 // the per-particle force arrays the interaction pass fills, the sum per body (force and torque),
 // the DEM-only pass of the sub-steps, and placing body particles where their body is.
 // The physics is the shared HOSTDEVICE code (physics/bodies, physics/dem); this is only the
-// OpenMP bookkeeping around it.
+// OpenMP bookkeeping around it. On several ranks (rank_exchange.hpp) a rank holds the members in
+// its part and halo; only the members it owns are evaluated and summed, and the per-body sums are
+// combined over the ranks.
 #pragma once
 
 #include <cstdint>
 #include <vector>
 
+#include "solver/backend/rank_exchange.hpp"
 #include "solver/backend/solver_settings.hpp"
 #include "solver/bodies/body_system.hpp"
 #include "solver/particles/particle_state.hpp"
@@ -20,6 +23,8 @@ namespace scree {
 class OpenmpRigidBodies {
  public:
   void load(const bodies::BodySystem& system, const SolverSettings& settings);
+  // The per-body sums are combined over the ranks from now on.
+  void join_ranks(RankExchange& exchange) { exchange_ = &exchange; }
   // Bodies that move (RigidAlgorithm sph or dem).
   bool moving() const { return moving_; }
   // Bodies that touch (RigidAlgorithm dem).
@@ -29,9 +34,13 @@ class OpenmpRigidBodies {
   std::size_t body_count() const { return system_.body_count(); }
   int substeps_max() const { return system_.substeps_max; }
 
-  // After each sort: the particle slot of every body particle (the contact candidates, which
-  // name slots, are gathered again).
-  void index_members(const ParticleState& state);
+  // After each sort: the particle slot of every body particle present (the contact candidates,
+  // which name slots, are gathered again); members in `halo` (empty: none) are present but not
+  // owned.
+  void index_members(const ParticleState& state, const std::vector<std::uint8_t>& halo);
+  static constexpr std::uint32_t kAbsent = 0xffffffffu;  // member_slots() of a member not here
+  // 1 for the members this rank evaluates (all of them on one rank).
+  const std::vector<std::uint8_t>& owned_members() const { return member_owned_; }
   std::uint32_t member_of(std::uint32_t id) const { return id - system_.first_member_id; }
   const std::vector<std::uint32_t>& member_slots() const { return member_slot_; }
 
@@ -77,17 +86,22 @@ class OpenmpRigidBodies {
 #pragma omp parallel for schedule(dynamic, 64)
     for (std::int64_t m = 0; m < members; ++m) {
       const std::uint32_t slot = member_slot_[m];
+      candidate_begin_[m + 1] = 0;
+      if (slot == kAbsent) continue;
+      // Every member here is placed and checked against the margin, an owned one's partners too.
+      candidate_built_at_[m] = view.position(slot);
+      if (!member_owned_[m]) continue;
       std::uint32_t count = 0;
       for_each_contact_candidate(slot, view, walker, model,
                                  [&](std::uint32_t, std::uint8_t) { ++count; });
       candidate_begin_[m + 1] = count;
-      candidate_built_at_[m] = view.position(slot);
     }
     for (std::int64_t m = 0; m < members; ++m) candidate_begin_[m + 1] += candidate_begin_[m];
     candidate_particles_.resize(candidate_begin_[members]);
     candidate_images_.resize(candidate_begin_[members]);
 #pragma omp parallel for schedule(dynamic, 64)
     for (std::int64_t m = 0; m < members; ++m) {
+      if (!member_owned_[m]) continue;
       std::uint32_t next = candidate_begin_[m];
       for_each_contact_candidate(member_slot_[m], view, walker, model,
                                  [&](std::uint32_t j, std::uint8_t image) {
@@ -113,6 +127,11 @@ class OpenmpRigidBodies {
     const std::int64_t members = static_cast<std::int64_t>(member_slot_.size());
 #pragma omp parallel for schedule(dynamic, 64)
     for (std::int64_t m = 0; m < members; ++m) {
+      if (!member_owned_[m]) {
+        contact_weight[m] = 0.0f;
+        near_weight[m] = 0.0f;
+        continue;
+      }
       const DemContactCount count = count_dem_contacts(
           member_slot_[m], view, candidate_walker(static_cast<std::uint32_t>(m)), model);
       contact_weight[m] = count.touching;
@@ -132,6 +151,11 @@ class OpenmpRigidBodies {
     std::uint64_t dropped = 0;
 #pragma omp parallel for schedule(dynamic, 64) reduction(+ : dropped)
     for (std::int64_t m = 0; m < members; ++m) {
+      if (!member_owned_[m]) {
+        contact_force[m] = Vector3f{0.0f, 0.0f, 0.0f};
+        contact_weight[m] = 0.0f;
+        continue;
+      }
       const std::uint32_t slot = member_slot_[m];
       const auto member = static_cast<std::uint32_t>(m);
       const DemParticleResult result =
@@ -148,7 +172,9 @@ class OpenmpRigidBodies {
   bodies::BodySystem system_;
   bool moving_ = false;
   SolverSettings settings_;
+  RankExchange* exchange_ = nullptr;  // several ranks: combines the per-body sums
   std::vector<std::uint32_t> member_slot_;
+  std::vector<std::uint8_t> member_owned_;
   std::vector<ContactRecord> next_contacts_;
   std::vector<std::uint32_t> candidate_begin_;  // per member, into the two arrays below
   std::vector<std::uint32_t> candidate_particles_;

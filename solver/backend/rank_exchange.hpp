@@ -1,0 +1,74 @@
+// Domain decomposition (docs/distributed.md): what a backend that advances one rank's part of the
+// domain asks of the other ranks. The backend sees only this interface; the MPI implementation
+// is solver/distributed/mpi_rank_exchange.hpp.
+//
+// Each rank owns the particles inside its part of the domain and holds, besides, a halo: copies of
+// the other ranks' particles within RankExchange::halo_width of its part, exchanged once per step
+// before the sort. The halo is two interaction radii wide, so one exchange serves both passes of
+// a symplectic step: the first pass is exact for every halo particle within one radius of the
+// part, the predictor moves them, and the second pass of every owned particle then sees exact
+// neighbours. Only owned particles enter the checks, the time-step bounds and the body loads;
+// those are combined over the ranks here, with the same bits on every rank, so every rank takes
+// the same time step and moves the bodies alike.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "solver/backend/backend.hpp"
+#include "solver/physics/dem/hertz_contact.hpp"
+
+namespace scree {
+
+// The contact springs of the body particles (kContactCapacity records per member, member index =
+// particle id - first_member_id): they travel with a body particle that changes rank.
+struct MemberSprings {
+  ContactRecord* records = nullptr;
+  std::uint32_t first_member_id = 0;
+  std::uint32_t member_count = 0;
+};
+
+class RankExchange {
+ public:
+  virtual ~RankExchange() = default;
+  virtual int rank() const = 0;
+  virtual int rank_count() const = 0;
+
+  // From the whole set of particles (every rank reads the same case or frame): divides the domain
+  // by particle count and returns the particles of this rank's part.
+  virtual ParticleState select_part(const ParticleState& all) = 0;
+
+  // Before each step's sort. `state` holds this rank's particles and last step's halo
+  // (halo[i] != 0); particles with drop[i] != 0 are removed. Sends the particles that left this
+  // rank's part (with their springs) to their new owners, takes in those that entered it, may
+  // move the part boundaries to even out the counts, and appends the new halo (halo[i] = 1).
+  virtual void exchange(ParticleState& state, std::vector<std::uint8_t>& halo,
+                        const std::vector<std::uint8_t>& drop, MemberSprings springs) = 0;
+
+  // Combined over all ranks in place; every rank gets the same bits.
+  virtual void sum(double* values, std::size_t count) = 0;
+  virtual void maximum(double* values, std::size_t count) = 0;
+  virtual void minimum(double* values, std::size_t count) = 0;
+
+  // One step's report from this rank's owned particles -> the run's: the lost particles of every
+  // rank (in rank order), the first non-finite particle (lowest rank), summed overflow counts.
+  virtual void combine_report(StepReport& report) = 0;
+
+  // The owned particles of every rank, in rank order, on rank 0 (the others get none).
+  virtual void gather_particles(ParticleState& state) = 0;
+  // The springs of every member from its owner (owned[m] != 0 on the rank that owns member m), on
+  // rank 0.
+  virtual void gather_springs(std::vector<ContactRecord>& records,
+                              const std::vector<std::uint8_t>& owned) = 0;
+};
+
+// Width of the halo for a kernel support of `support` m and, with bodies touching, a contact reach
+// of `contact_reach` m: twice the larger, plus a quarter of it for the motion within a step
+// (checked: RankExchange implementations stop the run when a particle outran it).
+inline double halo_width(double support, double contact_reach) {
+  const double reach = support > contact_reach ? support : contact_reach;
+  return 2.25 * reach;
+}
+
+}  // namespace scree

@@ -1,0 +1,62 @@
+// RankExchange over MPI (docs/distributed.md): slabs along the longest axis (slab_decomposition),
+// one exchange of migrants and halo per step through MPI_Alltoallv, the sums by MPI_Reduce and
+// MPI_Bcast from rank 0 (the same bits on every rank whatever the reduction algorithm), and
+// frames gathered on rank 0, so that a frame is the same file on any rank count and a restart
+// may use another one.
+#pragma once
+
+#include <mpi.h>
+
+#include <cstdint>
+#include <vector>
+
+#include "solver/backend/rank_exchange.hpp"
+#include "solver/distributed/slab_decomposition.hpp"
+
+namespace scree::distributed {
+
+class MpiRankExchange final : public RankExchange {
+ public:
+  // Over `communicator`, for the neighbour-search grid `grid` and a halo `halo_width` m wide.
+  MpiRankExchange(MPI_Comm communicator, const CellGrid& grid, double halo_width);
+
+  int rank() const override { return rank_; }
+  int rank_count() const override { return rank_count_; }
+  const SlabDecomposition& decomposition() const { return decomposition_; }
+  // Times the slab cuts moved (the run's rebalancing).
+  std::uint64_t rebalance_count() const { return rebalance_count_; }
+
+  ParticleState select_part(const ParticleState& all) override;
+  void exchange(ParticleState& state, std::vector<std::uint8_t>& halo,
+                const std::vector<std::uint8_t>& drop, MemberSprings springs) override;
+  void sum(double* values, std::size_t count) override;
+  void maximum(double* values, std::size_t count) override;
+  void minimum(double* values, std::size_t count) override;
+  void combine_report(StepReport& report) override;
+  void gather_particles(ParticleState& state) override;
+  void gather_springs(std::vector<ContactRecord>& records,
+                      const std::vector<std::uint8_t>& owned) override;
+
+  // The slabs are cut again when the largest part holds more than this over the mean (and at
+  // most every kRebalanceInterval steps).
+  static constexpr double kImbalanceTolerance = 1.10;
+  static constexpr int kRebalanceInterval = 20;
+
+ private:
+  double coordinate(const Vector3d& position) const;
+  // Particles per layer along the split axis over all ranks, from each rank's `state` where
+  // `counted` (empty: all) is nonzero.
+  std::vector<std::uint64_t> layer_histogram(const ParticleState& state,
+                                             const std::vector<std::uint8_t>& counted) const;
+  void rebalance_if_uneven(const ParticleState& owned_state);
+
+  MPI_Comm communicator_;
+  int rank_ = 0;
+  int rank_count_ = 1;
+  double halo_width_ = 0.0;
+  SlabDecomposition decomposition_;
+  std::uint64_t steps_since_rebalance_ = 0;
+  std::uint64_t rebalance_count_ = 0;
+};
+
+}  // namespace scree::distributed

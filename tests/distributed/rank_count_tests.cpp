@@ -1,0 +1,180 @@
+// The 3D dam break of dambreak_bodies.xml (three cubes carried across the slab boundaries) on one
+// rank and, through mpirun --oversubscribe, on two and three CPU ranks: the same particles (none
+// lost, none doubled), the same mass and momentum and the same body motion as one rank, to
+// round-off grown over the run; a restart from the 2-rank frames on 3 ranks continues the run
+// alike.
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "solver/app/state_frames.hpp"
+#include "solver/io/frame.hpp"
+#include "solver/physics/particle_kind.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path& work_folder() {
+  static const fs::path folder = fs::temp_directory_path() / "scree_rank_count_tests";
+  return folder;
+}
+
+void run_or_fail(const std::string& command) {
+  INFO(command);
+  REQUIRE(std::system(command.c_str()) == 0);
+}
+
+// The case, built once.
+const fs::path& case_folder() {
+  static const fs::path folder = [] {
+    fs::remove_all(work_folder());
+    fs::create_directories(work_folder());
+    const fs::path built = work_folder() / "case";
+    run_or_fail(std::string(SCREE_GENCASE_EXECUTABLE) + " " + SCREE_SOURCE_DIR +
+                "/tests/distributed/dambreak_bodies.xml " + built.string() +
+                " --no-preview --quiet");
+    return built;
+  }();
+  return folder;
+}
+
+std::string solver_command(int ranks, const fs::path& output, const std::string& extra) {
+  std::string command;
+  if (ranks > 1) {
+    // As root (containers, CI) Open MPI asks for both variables.
+    command = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " +
+              std::string(SCREE_MPIEXEC) + " --oversubscribe -np " + std::to_string(ranks) + " ";
+  }
+  return command + SCREE_SOLVER_EXECUTABLE + " " + case_folder().string() + " " + output.string() +
+         " --backend cpu --threads 1 --quiet " + extra;
+}
+
+struct RunResult {
+  std::map<std::uint32_t, std::size_t> index_of_id;
+  scree::ParticleState state;
+  double time = 0.0;
+  std::uint64_t step = 0;
+  std::vector<std::vector<double>> poses;  // last row per body: x y z qw qx qy qz vx vy vz
+  std::string run_json;
+};
+
+RunResult read_run(const fs::path& output) {
+  RunResult result;
+  fs::path last;
+  for (const auto& entry : fs::directory_iterator(output / "frames"))
+    if (entry.path().filename().string() > last.filename().string()) last = entry.path();
+  const scree::io::Frame frame = scree::io::read_frame(last.string());
+  result.state = scree::state_from_frame(frame);
+  result.time = frame.time;
+  result.step = frame.step;
+  for (std::size_t i = 0; i < result.state.size(); ++i) result.index_of_id[result.state.id[i]] = i;
+  std::ifstream poses(output / "body_poses.csv");
+  std::string line;
+  std::getline(poses, line);
+  std::map<int, std::vector<double>> last_row;
+  while (std::getline(poses, line)) {
+    std::replace(line.begin(), line.end(), ',', ' ');
+    std::istringstream fields(line);
+    double time = 0.0;
+    int body = 0;
+    fields >> time >> body;
+    std::vector<double> values(10);
+    for (double& value : values) fields >> value;
+    last_row[body] = values;
+  }
+  for (const auto& [body, values] : last_row) result.poses.push_back(values);
+  std::ifstream json(output / "run.json");
+  result.run_json.assign(std::istreambuf_iterator<char>(json), {});
+  return result;
+}
+
+struct Totals {
+  std::size_t fluid = 0;
+  double momentum[3] = {0.0, 0.0, 0.0};  // per unit particle mass (all fluid masses are equal)
+};
+
+Totals totals(const RunResult& run) {
+  Totals t;
+  for (std::size_t i = 0; i < run.state.size(); ++i) {
+    if (!scree::is_fluid(run.state.kind[i])) continue;
+    ++t.fluid;
+    t.momentum[0] += run.state.velocity[i].x;
+    t.momentum[1] += run.state.velocity[i].y;
+    t.momentum[2] += run.state.velocity[i].z;
+  }
+  return t;
+}
+
+// Largest position difference of any particle between two runs (same ids required).
+double largest_position_difference(const RunResult& a, const RunResult& b) {
+  REQUIRE(a.state.size() == b.state.size());
+  double largest = 0.0;
+  for (const auto& [id, i] : a.index_of_id) {
+    const auto found = b.index_of_id.find(id);
+    REQUIRE(found != b.index_of_id.end());
+    const auto& p = a.state.position[i];
+    const auto& q = b.state.position[found->second];
+    largest = std::max({largest, std::abs(p.x - q.x), std::abs(p.y - q.y), std::abs(p.z - q.z)});
+  }
+  return largest;
+}
+
+}  // namespace
+
+TEST_CASE("a dam break with bodies gives one rank's result on 2 and 3 ranks", "[distributed]") {
+  // 400 steps (0.11 s): the wave has pushed the first cube 1 cm along the floor, sliding on wall
+  // contacts that span the cut of 2 ranks at x = 0.371 m (its particles change rank with their
+  // springs). Later the cubes collide and round-off grows (docs/distributed.md: reordering the
+  // particles of one rank moves them by millimetres by step 800), so the comparison stops here.
+  const std::string steps = "--max-steps 400";
+  run_or_fail(solver_command(1, work_folder() / "ranks1", steps));
+  const RunResult one = read_run(work_folder() / "ranks1");
+  const Totals one_totals = totals(one);
+  REQUIRE(one.poses.size() == 3);
+  for (int ranks : {2, 3}) {
+    const fs::path output = work_folder() / ("ranks" + std::to_string(ranks));
+    run_or_fail(solver_command(ranks, output, steps));
+    const RunResult many = read_run(output);
+    INFO(ranks << " ranks");
+    CHECK(many.run_json.find("\"ranks\": " + std::to_string(ranks)) != std::string::npos);
+    CHECK(many.step == one.step);
+    // Every particle once (the ids are unique in a map of the same size).
+    REQUIRE(many.index_of_id.size() == many.state.size());
+    REQUIRE(many.state.size() == one.state.size());
+    const Totals many_totals = totals(many);
+    CHECK(many_totals.fluid == one_totals.fluid);  // mass: equal particle masses
+    for (int axis = 0; axis < 3; ++axis)
+      CHECK(many_totals.momentum[axis] == Approx(one_totals.momentum[axis]).margin(1e-3));
+    CHECK(many.time == Approx(one.time).epsilon(1e-6));
+    const double difference = largest_position_difference(one, many);
+    UNSCOPED_INFO("largest particle position difference " << difference << " m");
+    CHECK(difference < 1e-6);
+    REQUIRE(many.poses.size() == 3);
+    for (std::size_t b = 0; b < 3; ++b) {
+      for (int k = 0; k < 3; ++k) CHECK(many.poses[b][k] == Approx(one.poses[b][k]).margin(1e-7));
+    }
+  }
+
+  // Restart on another rank count: 200 steps on 2 ranks, the next 200 on 3 ranks.
+  const fs::path restarted = work_folder() / "ranks2then3";
+  run_or_fail(solver_command(2, restarted, "--max-steps 200"));
+  run_or_fail(solver_command(3, restarted, "--restart --max-steps 200"));
+  const RunResult continued = read_run(restarted);
+  CHECK(continued.step == one.step);
+  REQUIRE(continued.state.size() == one.state.size());
+  CHECK(continued.run_json.find("\"restarted_from_frame\": -1") == std::string::npos);
+  CHECK(largest_position_difference(one, continued) < 1e-6);
+  REQUIRE(continued.poses.size() == 3);
+  for (std::size_t b = 0; b < 3; ++b) {
+    for (int k = 0; k < 3; ++k)
+      CHECK(continued.poses[b][k] == Approx(one.poses[b][k]).margin(1e-7));
+  }
+}
