@@ -5,7 +5,8 @@
 #   scripts/sanitize.sh [--all] [ctest arguments...]
 #     default  the solver subset: solver io (frames, parameters, bodies, materials), physics,
 #              neighbours, integrators, restart, signals (tests/solver), SIGKILL/restart and disk
-#              checks (tests/crash) and the fuzz corpus replay of the io parsers (tests/fuzz):
+#              checks (tests/crash), the fuzz corpus replay of the io parsers (tests/fuzz) and
+#              the MPI exchange on three ranks (tests/distributed):
 #              no CGAL, OpenVDB or VTK to compile (a quick check)
 #     --all    every test folder with geometry, gencase and postproc: what CI runs
 # Build folder: $SCREE_ASAN_BUILD_DIR, default build-asan (build-asan-all with --all).
@@ -22,7 +23,7 @@ if [[ $all == 1 ]]; then
   options=(-DSCREE_TEST_DIRECTORIES=)
 else
   build="${SCREE_ASAN_BUILD_DIR:-$root/build-asan}"
-  options=(-DSCREE_SOLVER_ONLY=ON "-DSCREE_TEST_DIRECTORIES=solver;crash;fuzz")
+  options=(-DSCREE_SOLVER_ONLY=ON "-DSCREE_TEST_DIRECTORIES=solver;crash;fuzz;distributed")
 fi
 # -g1: line tables for the reports' stack traces without the full debug information, which
 # takes 40-55 % longer to compile (openmp_backend.cpp 84 s with -g, 52 s with -g1, under ASan).
@@ -33,5 +34,7 @@ cmake --build "$build" -j "$(nproc)"
 cd "$build"
 # Leaks, use after free, overflows and undefined behaviour all fail the test that caused them.
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1"
+# Open MPI keeps its allocations until exit (the MPI tests of tests/distributed).
+export LSAN_OPTIONS="suppressions=$root/scripts/lsan-mpi.supp:print_suppressions=0"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 ctest --output-on-failure -L "unit|parity" "$@"

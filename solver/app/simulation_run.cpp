@@ -356,7 +356,7 @@ RunResult run_simulation(const RunOptions& options, std::ostream& main_log) {
     counters.consecutive_dt_min = report.time_step_clamped ? counters.consecutive_dt_min + 1 : 0;
     if (report.time_step_clamped) ++counters.steps_at_dt_min;
     counters.lost_total += report.lost.size();
-    lost_log.add(report.lost);
+    if (writer) lost_log.add(report.lost);
 
     std::ostringstream failure;
     if (report.non_finite) {

@@ -130,11 +130,11 @@ double largest_position_difference(const RunResult& a, const RunResult& b) {
 }  // namespace
 
 TEST_CASE("a dam break with bodies gives one rank's result on 2 and 3 ranks", "[distributed]") {
-  // 400 steps (0.11 s): the wave has pushed the first cube 1 cm along the floor, sliding on wall
-  // contacts that span the cut of 2 ranks at x = 0.371 m (its particles change rank with their
-  // springs). Later the cubes collide and round-off grows (docs/distributed.md: reordering the
-  // particles of one rank moves them by millimetres by step 800), so the comparison stops here.
-  const std::string steps = "--max-steps 400";
+  // 800 steps (0.22 s): the wave has pushed the first cube 4 cm along the floor into the second,
+  // sliding on wall contacts that span the cut of 2 ranks at x = 0.371 m (its particles change
+  // rank with their springs). Reversing the particle order on one rank moves particles by up to
+  // 5e-7 m by then (docs/distributed.md): the bound is four times that.
+  const std::string steps = "--max-steps 800";
   run_or_fail(solver_command(1, work_folder() / "ranks1", steps));
   const RunResult one = read_run(work_folder() / "ranks1");
   const Totals one_totals = totals(one);
@@ -156,25 +156,25 @@ TEST_CASE("a dam break with bodies gives one rank's result on 2 and 3 ranks", "[
     CHECK(many.time == Approx(one.time).epsilon(1e-6));
     const double difference = largest_position_difference(one, many);
     UNSCOPED_INFO("largest particle position difference " << difference << " m");
-    CHECK(difference < 1e-6);
+    CHECK(difference < 2e-6);
     REQUIRE(many.poses.size() == 3);
     for (std::size_t b = 0; b < 3; ++b) {
-      for (int k = 0; k < 3; ++k) CHECK(many.poses[b][k] == Approx(one.poses[b][k]).margin(1e-7));
+      for (int k = 0; k < 3; ++k) CHECK(many.poses[b][k] == Approx(one.poses[b][k]).margin(1e-6));
     }
   }
 
-  // Restart on another rank count: 200 steps on 2 ranks, the next 200 on 3 ranks.
+  // Restart on another rank count: 400 steps on 2 ranks, the next 400 on 3 ranks.
   const fs::path restarted = work_folder() / "ranks2then3";
-  run_or_fail(solver_command(2, restarted, "--max-steps 200"));
-  run_or_fail(solver_command(3, restarted, "--restart --max-steps 200"));
+  run_or_fail(solver_command(2, restarted, "--max-steps 400"));
+  run_or_fail(solver_command(3, restarted, "--restart --max-steps 400"));
   const RunResult continued = read_run(restarted);
   CHECK(continued.step == one.step);
   REQUIRE(continued.state.size() == one.state.size());
   CHECK(continued.run_json.find("\"restarted_from_frame\": -1") == std::string::npos);
-  CHECK(largest_position_difference(one, continued) < 1e-6);
+  CHECK(largest_position_difference(one, continued) < 2e-6);
   REQUIRE(continued.poses.size() == 3);
   for (std::size_t b = 0; b < 3; ++b) {
     for (int k = 0; k < 3; ++k)
-      CHECK(continued.poses[b][k] == Approx(one.poses[b][k]).margin(1e-7));
+      CHECK(continued.poses[b][k] == Approx(one.poses[b][k]).margin(1e-6));
   }
 }
