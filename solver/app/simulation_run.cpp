@@ -276,6 +276,7 @@ RunResult run_simulation(const RunOptions& options, std::ostream& main_log) {
   if (exchange) {
     backend->join_ranks(*exchange, std::max(support, contact_reach));
     state = exchange->select_part(state);
+    log << "ranks: " << exchange->describe() << "\n";
   }
   backend->load_bodies(body_system);
   backend->load(state);
@@ -464,6 +465,7 @@ RunResult run_simulation(const RunOptions& options, std::ostream& main_log) {
   if (writer)
     io::write_file_atomically((output / "run.json").string(), format_run_summary(summary));
 
+  if (exchange) log << "ranks: " << exchange->describe() << "\n";
   log << result.status << ": t = " << counters.time << " s, " << counters.step << " steps, "
       << summary.frames_written << " frames, " << counters.lost_total << " particles lost, "
       << std::setprecision(4) << summary.particle_steps_per_second << " particle-steps/s ("

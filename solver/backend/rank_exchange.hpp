@@ -14,6 +14,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "solver/backend/backend.hpp"
@@ -36,8 +37,12 @@ class RankExchange {
   virtual int rank_count() const = 0;
 
   // From the whole set of particles (every rank reads the same case or frame): divides the domain
-  // by particle count and returns the particles of this rank's part.
+  // by cost and returns the particles of this rank's part.
   virtual ParticleState select_part(const ParticleState& all) = 0;
+  // The division and the traffic so far for the log (collective: every rank calls it), e.g.
+  // "3 ranks, slabs along x cut at 0.25, 0.61 m; 2 rebalances; 1200 particles changed rank
+  // (40 body particles); halo 2100 particles per rank and step".
+  virtual std::string describe() = 0;
 
   // Before each step's sort. `state` holds this rank's particles and last step's halo
   // (halo[i] != 0); particles with drop[i] != 0 are removed. Sends the particles that left this

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -142,6 +143,12 @@ void append(ParticleState& state, const PackedParticle& p, bool verlet) {
   }
 }
 
+// What a particle weighs in the balance: a fluid particle walks its neighbours in every pass; most
+// wall particles have no fluid near and skip the walk.
+std::uint64_t cost_of(std::uint32_t kind) {
+  return is_fluid(kind) ? MpiRankExchange::kFluidCost : 1;
+}
+
 }  // namespace
 
 MpiRankExchange::MpiRankExchange(MPI_Comm communicator, const CellGrid& grid, double halo_width)
@@ -161,7 +168,7 @@ std::vector<std::uint64_t> MpiRankExchange::layer_histogram(
   std::vector<std::uint64_t> counts(decomposition_.layer_count(), 0);
   for (std::size_t i = 0; i < state.size(); ++i) {
     if (!counted.empty() && counted[i] == 0) continue;
-    ++counts[decomposition_.layer_of(coordinate(state.position[i]))];
+    counts[decomposition_.layer_of(coordinate(state.position[i]))] += cost_of(state.kind[i]);
   }
   check(MPI_Allreduce(MPI_IN_PLACE, counts.data(), static_cast<int>(counts.size()), MPI_UINT64_T,
                       MPI_SUM, communicator_),
@@ -174,7 +181,7 @@ ParticleState MpiRankExchange::select_part(const ParticleState& all) {
   // on every rank.
   std::vector<std::uint64_t> counts(decomposition_.layer_count(), 0);
   for (std::size_t i = 0; i < all.size(); ++i)
-    ++counts[decomposition_.layer_of(coordinate(all.position[i]))];
+    counts[decomposition_.layer_of(coordinate(all.position[i]))] += cost_of(all.kind[i]);
   decomposition_.balance(counts);
   ParticleState part;
   for (std::size_t i = 0; i < all.size(); ++i) {
@@ -185,10 +192,30 @@ ParticleState MpiRankExchange::select_part(const ParticleState& all) {
   return part;
 }
 
+std::string MpiRankExchange::describe() {
+  double counts[4] = {static_cast<double>(migrants_received_),
+                      static_cast<double>(body_migrants_received_),
+                      static_cast<double>(halo_received_), static_cast<double>(exchanges_)};
+  sum(counts, 3);
+  std::ostringstream text;
+  text << rank_count_ << " ranks, slabs along "
+       << "xyz"[decomposition_.axis()] << " cut at ";
+  for (int r = 1; r < rank_count_; ++r)
+    text << (r > 1 ? ", " : "") << decomposition_.lower_bound(r);
+  text << " m; " << rebalance_count_ << " rebalances; " << static_cast<std::uint64_t>(counts[0])
+       << " particles changed rank (" << static_cast<std::uint64_t>(counts[1])
+       << " body particles); halo "
+       << static_cast<std::uint64_t>(counts[3] > 0 ? counts[2] / (counts[3] * rank_count_) : 0.0)
+       << " particles per rank and step";
+  return text.str();
+}
+
 void MpiRankExchange::rebalance_if_uneven(const ParticleState& owned_state) {
   ++steps_since_rebalance_;
   if (steps_since_rebalance_ < static_cast<std::uint64_t>(kRebalanceInterval)) return;
-  double counts[2] = {static_cast<double>(owned_state.size()), 0.0};
+  std::uint64_t cost = 0;
+  for (const std::uint32_t kind : owned_state.kind) cost += cost_of(kind);
+  double counts[2] = {static_cast<double>(cost), 0.0};
   counts[1] = counts[0];
   check(MPI_Allreduce(MPI_IN_PLACE, &counts[0], 1, MPI_DOUBLE, MPI_MAX, communicator_),
         "MPI_Allreduce");
@@ -197,7 +224,14 @@ void MpiRankExchange::rebalance_if_uneven(const ParticleState& owned_state) {
   const double mean = counts[1] / rank_count_;
   steps_since_rebalance_ = 0;
   if (mean <= 0.0 || counts[0] <= kImbalanceTolerance * mean) return;
-  decomposition_.balance(layer_histogram(owned_state, {}));
+  // Cut again where that takes a twentieth off the costliest part (whole layers may allow less).
+  const std::vector<std::uint64_t> costs = layer_histogram(owned_state, {});
+  SlabDecomposition candidate = decomposition_;
+  candidate.balance(costs);
+  if (static_cast<double>(candidate.largest_part(costs)) >
+      0.95 * static_cast<double>(decomposition_.largest_part(costs)))
+    return;
+  decomposition_ = candidate;
   ++rebalance_count_;
 }
 
@@ -231,7 +265,11 @@ void MpiRankExchange::exchange(ParticleState& state, std::vector<std::uint8_t>& 
       migrant_springs[owner].push_back(packed);
     }
   }
-  for (const PackedParticle& p : all_to_all(communicator_, migrants)) append(kept, p, verlet);
+  for (const PackedParticle& p : all_to_all(communicator_, migrants)) {
+    append(kept, p, verlet);
+    ++migrants_received_;
+    if (particle_type(p.kind) == ParticleType::body) ++body_migrants_received_;
+  }
   for (const PackedSprings& packed : all_to_all(communicator_, migrant_springs)) {
     std::memcpy(springs.records + std::size_t{packed.member} * kContactCapacity, packed.records,
                 sizeof(packed.records));
@@ -249,7 +287,10 @@ void MpiRankExchange::exchange(ParticleState& state, std::vector<std::uint8_t>& 
     }
   }
   const std::size_t owned_count = kept.size();
-  for (const PackedParticle& p : all_to_all(communicator_, copies)) append(kept, p, verlet);
+  const std::vector<PackedParticle> halo_copies = all_to_all(communicator_, copies);
+  for (const PackedParticle& p : halo_copies) append(kept, p, verlet);
+  halo_received_ += halo_copies.size();
+  ++exchanges_;
   halo.assign(kept.size(), 1);
   std::fill(halo.begin(), halo.begin() + static_cast<std::ptrdiff_t>(owned_count), std::uint8_t{0});
   state = std::move(kept);

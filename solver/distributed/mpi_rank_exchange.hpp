@@ -8,6 +8,7 @@
 #include <mpi.h>
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "solver/backend/rank_exchange.hpp"
@@ -27,6 +28,8 @@ class MpiRankExchange final : public RankExchange {
   std::uint64_t rebalance_count() const { return rebalance_count_; }
 
   ParticleState select_part(const ParticleState& all) override;
+  // Collective: sums the exchange counts over the ranks.
+  std::string describe() override;
   void exchange(ParticleState& state, std::vector<std::uint8_t>& halo,
                 const std::vector<std::uint8_t>& drop, MemberSprings springs) override;
   void sum(double* values, std::size_t count) override;
@@ -37,14 +40,18 @@ class MpiRankExchange final : public RankExchange {
   void gather_springs(std::vector<ContactRecord>& records,
                       const std::vector<std::uint8_t>& owned) override;
 
-  // The slabs are cut again when the largest part holds more than this over the mean (and at
+  // The slabs balance cost: a fluid particle counts as kFluidCost solid ones. On cases/dambreak3d
+  // at dp 0.02 on 2 ranks (docs/distributed.md) 1 gave 7.6e5 particle-steps/s, 3: 8.7e5, 6: 9.1e5,
+  // 12: 9.5e5, 24: 9.5e5, 100: 9.3e5.
+  static constexpr std::uint64_t kFluidCost = 12;
+  // The slabs are cut again when the costliest part costs more than this over the mean (and at
   // most every kRebalanceInterval steps).
   static constexpr double kImbalanceTolerance = 1.10;
   static constexpr int kRebalanceInterval = 20;
 
  private:
   double coordinate(const Vector3d& position) const;
-  // Particles per layer along the split axis over all ranks, from each rank's `state` where
+  // Cost per layer along the split axis over all ranks, from each rank's `state` where
   // `counted` (empty: all) is nonzero.
   std::vector<std::uint64_t> layer_histogram(const ParticleState& state,
                                              const std::vector<std::uint8_t>& counted) const;
@@ -57,6 +64,12 @@ class MpiRankExchange final : public RankExchange {
   SlabDecomposition decomposition_;
   std::uint64_t steps_since_rebalance_ = 0;
   std::uint64_t rebalance_count_ = 0;
+  // This rank's counts over the run: particles received from other ranks as owner (body
+  // particles among them), halo copies received, exchanges.
+  std::uint64_t migrants_received_ = 0;
+  std::uint64_t body_migrants_received_ = 0;
+  std::uint64_t halo_received_ = 0;
+  std::uint64_t exchanges_ = 0;
 };
 
 }  // namespace scree::distributed

@@ -106,4 +106,15 @@ void SlabDecomposition::balance(const std::vector<std::uint64_t>& layer_counts) 
   }
 }
 
+std::uint64_t SlabDecomposition::largest_part(
+    const std::vector<std::uint64_t>& layer_counts) const {
+  std::uint64_t largest = 0;
+  for (int r = 0; r < rank_count(); ++r) {
+    std::uint64_t part = 0;
+    for (int layer = cuts_[r]; layer < cuts_[r + 1]; ++layer) part += layer_counts[layer];
+    largest = std::max(largest, part);
+  }
+  return largest;
+}
+
 }  // namespace scree::distributed

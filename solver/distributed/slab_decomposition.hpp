@@ -42,6 +42,8 @@ class SlabDecomposition {
   // layer_count() entries); every slab keeps at least one layer. Throws std::runtime_error when
   // there are fewer layers than ranks.
   void balance(const std::vector<std::uint64_t>& layer_counts);
+  // The largest sum of `layer_counts` over one slab.
+  std::uint64_t largest_part(const std::vector<std::uint64_t>& layer_counts) const;
 
  private:
   int axis_ = 0;

@@ -42,14 +42,16 @@ CellGrid line_grid(bool periodic) {
   return grid;
 }
 
-// Particle k at x = 0.05 + 0.1 k, one per layer; particle 15 belongs to a body.
+// Particle k at x = 0.05 + 0.1 k, one per layer: wall particles, but particle 15 belongs to a
+// body.
 ParticleState line_of_particles() {
   ParticleState state;
   state.resize(30, false);
   for (std::uint32_t k = 0; k < 30; ++k) {
     state.id[k] = k;
+    // Wall and body particles weigh alike in the balance (a fluid one counts as kFluidCost).
     state.kind[k] =
-        scree::make_particle_kind(k == kBodyId ? ParticleType::body : ParticleType::fluid, 0);
+        scree::make_particle_kind(k == kBodyId ? ParticleType::body : ParticleType::boundary, 0);
     state.position[k] = {0.05 + 0.1 * k, 0.5, 0.5};
     state.velocity[k] = {static_cast<float>(k), 0.0f, 0.0f};
     state.density[k] = 1000.0f + static_cast<float>(k);

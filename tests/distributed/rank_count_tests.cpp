@@ -1,4 +1,4 @@
-// The 3D dam break of dambreak_bodies.xml (three cubes carried across the slab boundaries) on one
+// The 3D dam break of dambreak_bodies.xml (cubes across the slab boundaries) on one
 // rank and, through mpirun --oversubscribe, on two and three CPU ranks: the same particles (none
 // lost, none doubled), the same mass and momentum and the same body motion as one rank, to
 // round-off grown over the run; a restart from the 2-rank frames on 3 ranks continues the run
@@ -130,10 +130,10 @@ double largest_position_difference(const RunResult& a, const RunResult& b) {
 }  // namespace
 
 TEST_CASE("a dam break with bodies gives one rank's result on 2 and 3 ranks", "[distributed]") {
-  // 800 steps (0.22 s): the wave has pushed the first cube 4 cm along the floor into the second,
-  // sliding on wall contacts that span the cut of 2 ranks at x = 0.371 m (its particles change
-  // rank with their springs). Reversing the particle order on one rank moves particles by up to
-  // 5e-7 m by then (docs/distributed.md): the bound is four times that.
+  // 800 steps (0.22 s): the water has carried the pine cubes 0.6 and 0.9 cm downstream, the last
+  // across the second cut of 3 ranks (8 of its particles change rank), while the
+  // granite cube rests on wall particles of two slabs. Reversing the particle order on one rank
+  // moves particles by up to 1e-6 m by then (docs/distributed.md): the bound is twice that.
   const std::string steps = "--max-steps 800";
   run_or_fail(solver_command(1, work_folder() / "ranks1", steps));
   const RunResult one = read_run(work_folder() / "ranks1");
@@ -141,9 +141,20 @@ TEST_CASE("a dam break with bodies gives one rank's result on 2 and 3 ranks", "[
   REQUIRE(one.poses.size() == 3);
   for (int ranks : {2, 3}) {
     const fs::path output = work_folder() / ("ranks" + std::to_string(ranks));
-    run_or_fail(solver_command(ranks, output, steps));
+    const fs::path log = work_folder() / ("ranks" + std::to_string(ranks) + ".log");
+    run_or_fail(solver_command(ranks, output, steps) + " 2> " + log.string());
     const RunResult many = read_run(output);
     INFO(ranks << " ranks");
+    // The traffic line: body particles changed rank on 3 ranks (the second pine cube crosses).
+    std::ifstream log_file(log);
+    const std::string text((std::istreambuf_iterator<char>(log_file)), {});
+    const auto body_count_end = text.rfind(" body particles)");
+    REQUIRE(body_count_end != std::string::npos);
+    const auto body_count_begin = text.rfind('(', body_count_end) + 1;
+    const int body_migrants =
+        std::stoi(text.substr(body_count_begin, body_count_end - body_count_begin));
+    UNSCOPED_INFO("body particles that changed rank: " << body_migrants);
+    if (ranks == 3) CHECK(body_migrants > 0);
     CHECK(many.run_json.find("\"ranks\": " + std::to_string(ranks)) != std::string::npos);
     CHECK(many.step == one.step);
     // Every particle once (the ids are unique in a map of the same size).

@@ -45,6 +45,8 @@ TEST_CASE("slabs hold equal counts and every slab keeps a layer", "[distributed]
   three.balance({0, 0, 0, 0, 0, 0, 0, 0, 0, 90});
   CHECK(three.first_layer(1) == 8);
   CHECK(three.first_layer(2) == 9);
+  CHECK(three.largest_part({0, 0, 0, 0, 0, 0, 0, 0, 0, 90}) == 90);
+  CHECK(slabs.largest_part({50, 50, 0, 0, 0, 0, 0, 0, 0, 10}) == 60);  // layers 1 .. 9
   CHECK_THROWS_WITH(SlabDecomposition(line_grid(2, false), 0, 3).balance({1, 1}),
                     Catch::Contains("fewer than the 3 ranks"));
 }
