@@ -32,28 +32,34 @@ void run_or_fail(const std::string& command) {
   REQUIRE(std::system(command.c_str()) == 0);
 }
 
-// The case, built once.
+// A case, built once per XML.
+fs::path built_case(const std::string& xml, const std::string& name) {
+  const fs::path built = work_folder() / name;
+  if (!fs::exists(built / "parameters.txt")) {
+    run_or_fail(std::string(SCREE_GENCASE_EXECUTABLE) + " " + SCREE_SOURCE_DIR + "/" + xml + " " +
+                built.string() + " --no-preview --quiet");
+  }
+  return built;
+}
+
 const fs::path& case_folder() {
   static const fs::path folder = [] {
     fs::remove_all(work_folder());
     fs::create_directories(work_folder());
-    const fs::path built = work_folder() / "case";
-    run_or_fail(std::string(SCREE_GENCASE_EXECUTABLE) + " " + SCREE_SOURCE_DIR +
-                "/tests/distributed/dambreak_bodies.xml " + built.string() +
-                " --no-preview --quiet");
-    return built;
+    return built_case("tests/distributed/dambreak_bodies.xml", "case");
   }();
   return folder;
 }
 
-std::string solver_command(int ranks, const fs::path& output, const std::string& extra) {
+std::string solver_command(int ranks, const fs::path& output, const std::string& extra,
+                           const fs::path& case_directory = case_folder()) {
   std::string command;
   if (ranks > 1) {
     // As root (containers, CI) Open MPI asks for both variables.
     command = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " +
               std::string(SCREE_MPIEXEC) + " --oversubscribe -np " + std::to_string(ranks) + " ";
   }
-  return command + SCREE_SOLVER_EXECUTABLE + " " + case_folder().string() + " " + output.string() +
+  return command + SCREE_SOLVER_EXECUTABLE + " " + case_directory.string() + " " + output.string() +
          " --backend cpu --threads 1 --quiet " + extra;
 }
 
@@ -113,8 +119,9 @@ Totals totals(const RunResult& run) {
   return t;
 }
 
-// Largest position difference of any particle between two runs (same ids required).
-double largest_position_difference(const RunResult& a, const RunResult& b) {
+// Largest position difference of any particle between two runs (same ids required); on periodic
+// axes of length `period` (0: none) the nearer image counts.
+double largest_position_difference(const RunResult& a, const RunResult& b, double period = 0.0) {
   REQUIRE(a.state.size() == b.state.size());
   double largest = 0.0;
   for (const auto& [id, i] : a.index_of_id) {
@@ -122,7 +129,11 @@ double largest_position_difference(const RunResult& a, const RunResult& b) {
     REQUIRE(found != b.index_of_id.end());
     const auto& p = a.state.position[i];
     const auto& q = b.state.position[found->second];
-    largest = std::max({largest, std::abs(p.x - q.x), std::abs(p.y - q.y), std::abs(p.z - q.z)});
+    auto apart = [period](double u, double v) {
+      const double d = std::abs(u - v);
+      return period > 0.0 ? std::min(d, period - d) : d;
+    };
+    largest = std::max({largest, apart(p.x, q.x), apart(p.y, q.y), apart(p.z, q.z)});
   }
   return largest;
 }
@@ -187,5 +198,35 @@ TEST_CASE("a dam break with bodies gives one rank's result on 2 and 3 ranks", "[
   for (std::size_t b = 0; b < 3; ++b) {
     for (int k = 0; k < 3; ++k)
       CHECK(continued.poses[b][k] == Approx(one.poses[b][k]).margin(1e-6));
+  }
+}
+
+TEST_CASE("the periodic Taylor-Green vortex gives one rank's result on 2 and 3 ranks",
+          "[distributed]") {
+  // Periodic in x (the split axis) and z: the first and the last slab are neighbours through the
+  // boundary. 120 steps: the particle paths of this flow part by 2e-3 m within 200 steps on one
+  // rank with its particles reordered (docs/distributed.md), so the comparison stops early and
+  // adds the kinetic energy, which does not depend on the paths.
+  case_folder();  // the work folder
+  const fs::path vortex = built_case("cases/taylor_green/case.xml", "taylor_green");
+  const std::string steps = "--max-steps 120";
+  run_or_fail(solver_command(1, work_folder() / "vortex1", steps, vortex));
+  const RunResult one = read_run(work_folder() / "vortex1");
+  auto kinetic_energy = [](const RunResult& run) {
+    double sum = 0.0;
+    for (const auto& v : run.state.velocity) sum += 0.5 * (v.x * v.x + v.y * v.y + v.z * v.z);
+    return sum;
+  };
+  for (int ranks : {2, 3}) {
+    const fs::path output = work_folder() / ("vortex" + std::to_string(ranks));
+    run_or_fail(solver_command(ranks, output, steps, vortex));
+    const RunResult many = read_run(output);
+    INFO(ranks << " ranks");
+    REQUIRE(many.index_of_id.size() == one.state.size());
+    CHECK(many.step == one.step);
+    const double difference = largest_position_difference(one, many, 1.0);
+    UNSCOPED_INFO("largest particle position difference " << difference << " m");
+    CHECK(difference < 2e-6);
+    CHECK(kinetic_energy(many) == Approx(kinetic_energy(one)).epsilon(1e-6));
   }
 }
