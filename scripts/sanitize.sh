@@ -34,7 +34,7 @@ cmake --build "$build" -j "$(nproc)"
 cd "$build"
 # Leaks, use after free, overflows and undefined behaviour all fail the test that caused them.
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1"
-# Open MPI keeps its allocations until exit (the MPI tests of tests/distributed).
-export LSAN_OPTIONS="suppressions=$root/scripts/lsan-mpi.supp:print_suppressions=0"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
-ctest --output-on-failure -L "unit|parity" "$@"
+# rank_count_tests (minutes of MPI runs of the whole solver) stays out: the exchange is covered by
+# mpi_exchange_tests, the solver's halo bookkeeping by every run on one rank.
+ctest --output-on-failure -L "unit|parity" -E rank_count_tests "$@"

@@ -2,7 +2,7 @@
 # Builds, on this (CPU-only) machine, everything bench/gpu/run.sh needs on the GPU machine, into
 # one folder to carry (default build-gpu, < 64 MiB):
 #   build-gpu/               solver, GPU tests, scree-measure and scree-validate-dem for sm_90
-#                            (-DSCREE_SOLVER_ONLY=ON; the CUDA runtime is static, ldd lists only
+#                            (-DSCREE_SOLVER_ONLY=ON, no MPI; the CUDA runtime is static, ldd lists only
 #                            libc/libstdc++/libgomp/libz)
 #   build-gpu/tools/         scree-gencase (no geometry, no CUDA) and the shared libraries the
 #                            GPU machine lacks (libtinyxml2; libgomp and libz as a precaution)
@@ -10,7 +10,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 build=${1:-build-gpu}
-cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSCREE_SOLVER_ONLY=ON \
+cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSCREE_SOLVER_ONLY=ON -DSCREE_WITH_MPI=OFF \
   "-DSCREE_TEST_DIRECTORIES=solver;gpu" > /tmp/scree-gpu-configure.log
 cmake --build "$build" --target scree-solver gpu_parity_tests gpu_memory_tests \
   gpu_body_parity_tests gpu_validation_tests scree-measure scree-validate-dem -j2

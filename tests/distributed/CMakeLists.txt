@@ -22,6 +22,14 @@ if(MPI_CXX_FOUND)
   target_link_libraries(mpi_exchange_tests PRIVATE scree_distributed Catch2::Catch2)
   add_test(NAME mpi_exchange_tests COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 3
     --oversubscribe ${MPIEXEC_PREFLAGS} $<TARGET_FILE:mpi_exchange_tests>)
+  set(mpi_test_environment "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  if(SCREE_SANITIZE)
+    # Open MPI's plugins, unloaded at MPI_Finalize, leave allocations LeakSanitizer can neither
+    # attribute nor suppress by library (open-mpi/ompi#12584); addresses and undefined behaviour
+    # are still checked.
+    list(APPEND mpi_test_environment
+      "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:strict_string_checks=1")
+  endif()
   set_tests_properties(mpi_exchange_tests PROPERTIES LABELS unit TIMEOUT 120
-    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+    ENVIRONMENT "${mpi_test_environment}")
 endif()
