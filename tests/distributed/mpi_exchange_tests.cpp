@@ -121,16 +121,7 @@ TEST_CASE("parts, halos and migrants with their springs", "[distributed][mpi]") 
   CHECK(ids(state, halo, true).count(kBodyId) == (rank == 1 ? 1u : 0u));
 
   // Frames: every rank's owned particles on rank 0, none doubled, the halo left out.
-  ParticleState mine;
-  mine.resize(0, false);
-  for (std::size_t i = 0; i < state.size(); ++i) {
-    if (halo[i] != 0) continue;
-    mine.id.push_back(state.id[i]);
-    mine.kind.push_back(state.kind[i]);
-    mine.position.push_back(state.position[i]);
-    mine.velocity.push_back(state.velocity[i]);
-    mine.density.push_back(state.density[i]);
-  }
+  ParticleState mine = scree::without_flagged(state, halo);
   exchange.gather_particles(mine);
   if (rank == 0) {
     REQUIRE(mine.size() == 29);
