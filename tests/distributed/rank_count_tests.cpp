@@ -56,7 +56,7 @@ std::string solver_command(int ranks, const fs::path& output, const std::string&
   std::string command;
   if (ranks > 1) {
     // As root (containers, CI) Open MPI asks for both variables.
-    command = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " +
+    command = "env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " +
               std::string(SCREE_MPIEXEC) + " --oversubscribe -np " + std::to_string(ranks) + " ";
   }
   return command + SCREE_SOLVER_EXECUTABLE + " " + case_directory.string() + " " + output.string() +
@@ -229,4 +229,45 @@ TEST_CASE("the periodic Taylor-Green vortex gives one rank's result on 2 and 3 r
     CHECK(difference < 2e-6);
     CHECK(kinetic_energy(many) == Approx(kinetic_energy(one)).epsilon(1e-6));
   }
+}
+
+TEST_CASE("SIGTERM to mpirun stops every rank at one step with a final frame", "[distributed]") {
+  const fs::path output = work_folder() / "interrupted";
+  fs::remove_all(output);
+  // Launched in the background; once the first frame after t = 0 exists the ranks are stepping,
+  // and mpirun forwards the signal to each of them.
+  const std::string command = "sh -c '" + solver_command(2, output, "") + " 2> " +
+                              (work_folder() / "interrupted.log").string() +
+                              " & launcher=$!; for i in $(seq 600); do [ -e " +
+                              (output / "frames" / "frame_000001.bin").string() +
+                              " ] && break; sleep 0.1; done; kill -TERM $launcher; wait $launcher'";
+  INFO(command);
+  const int status = std::system(command.c_str());
+  CHECK(status != 0);  // interrupted runs exit with 3
+  const RunResult run = read_run(output);
+  CHECK(run.run_json.find("\"status\": \"interrupted\"") != std::string::npos);
+  CHECK(run.run_json.find("\"steps\": " + std::to_string(run.step) + ",") != std::string::npos);
+  // The final frame holds every rank's particles: all of the case's.
+  const scree::ParticleState initial = scree::state_from_frame(
+      scree::io::read_frame((output / "frames" / "frame_000000.bin").string()));
+  CHECK(run.state.size() == initial.size());
+  CHECK(run.index_of_id.size() == run.state.size());
+}
+
+TEST_CASE("an error on one rank ends every rank with the reason", "[distributed]") {
+  // Rank 0 cannot create the output folder (a file is in the way); the other rank would wait for
+  // it at the next exchange.
+  const fs::path blocker = work_folder() / "not_a_folder";
+  std::ofstream(blocker) << "a file\n";
+  const fs::path log = work_folder() / "blocked.log";
+  const std::string command =
+      "timeout 120 " + solver_command(2, blocker / "out", "") + " 2> " + log.string();
+  INFO(command);
+  CHECK(std::system(command.c_str()) != 0);
+  std::ifstream in(log);
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  INFO(text);
+  CHECK(text.find("scree-solver: error on rank 0: cannot create output folder") !=
+        std::string::npos);
+  CHECK(text.find("Terminated") == std::string::npos);  // ended by MPI_Abort, not the timeout
 }
