@@ -41,7 +41,8 @@ class RankExchange {
   virtual ParticleState select_part(const ParticleState& all) = 0;
   // The division and the traffic so far for the log (collective: every rank calls it), e.g.
   // "3 ranks, slabs along x cut at 0.25, 0.61 m; 2 rebalances; 1200 particles changed rank
-  // (40 body particles); halo 2100 particles per rank and step".
+  // (40 body particles); halo 2100 particles per rank and step; exchanges 1.2 s on the slowest
+  // rank".
   virtual std::string describe() = 0;
 
   // Before each step's sort. `state` holds this rank's particles and last step's halo

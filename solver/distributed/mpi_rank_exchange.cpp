@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <iomanip>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -197,6 +198,8 @@ std::string MpiRankExchange::describe() {
                       static_cast<double>(body_migrants_received_),
                       static_cast<double>(halo_received_), static_cast<double>(exchanges_)};
   sum(counts, 3);
+  double slowest = exchange_seconds_;
+  maximum(&slowest, 1);
   std::ostringstream text;
   text << rank_count_ << " ranks, slabs along "
        << "xyz"[decomposition_.axis()] << " cut at ";
@@ -206,7 +209,8 @@ std::string MpiRankExchange::describe() {
        << " particles changed rank (" << static_cast<std::uint64_t>(counts[1])
        << " body particles); halo "
        << static_cast<std::uint64_t>(counts[3] > 0 ? counts[2] / (counts[3] * rank_count_) : 0.0)
-       << " particles per rank and step";
+       << " particles per rank and step; exchanges " << std::setprecision(3) << slowest
+       << " s on the slowest rank";
   return text.str();
 }
 
@@ -237,6 +241,7 @@ void MpiRankExchange::rebalance_if_uneven(const ParticleState& owned_state) {
 
 void MpiRankExchange::exchange(ParticleState& state, std::vector<std::uint8_t>& halo,
                                const std::vector<std::uint8_t>& drop, MemberSprings springs) {
+  const double start = MPI_Wtime();
   const bool verlet = !state.previous_velocity.empty();
   // 1. This rank's particles, without last step's halo and the flagged ones.
   ParticleState owned;
@@ -294,6 +299,7 @@ void MpiRankExchange::exchange(ParticleState& state, std::vector<std::uint8_t>& 
   halo.assign(kept.size(), 1);
   std::fill(halo.begin(), halo.begin() + static_cast<std::ptrdiff_t>(owned_count), std::uint8_t{0});
   state = std::move(kept);
+  exchange_seconds_ += MPI_Wtime() - start;
 }
 
 void MpiRankExchange::sum(double* values, std::size_t count) {

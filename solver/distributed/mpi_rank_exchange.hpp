@@ -70,6 +70,7 @@ class MpiRankExchange final : public RankExchange {
   std::uint64_t body_migrants_received_ = 0;
   std::uint64_t halo_received_ = 0;
   std::uint64_t exchanges_ = 0;
+  double exchange_seconds_ = 0.0;  // wall time inside exchange()
 };
 
 }  // namespace scree::distributed
