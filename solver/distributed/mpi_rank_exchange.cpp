@@ -49,25 +49,27 @@ int to_int(std::size_t bytes) {
   return static_cast<int>(bytes);
 }
 
+// The offsets of consecutive blocks of `bytes[r]` bytes; returns their total.
+std::size_t offsets_of(const std::vector<int>& bytes, std::vector<int>& offsets) {
+  offsets.resize(bytes.size());
+  std::size_t total = 0;
+  for (std::size_t r = 0; r < bytes.size(); ++r) {
+    offsets[r] = to_int(total);
+    total += static_cast<std::size_t>(bytes[r]);
+  }
+  return total;
+}
+
 // Sends outgoing[r] to rank r, returns what every rank sent to this one (in rank order).
 template <class T>
 std::vector<T> all_to_all(MPI_Comm communicator, const std::vector<std::vector<T>>& outgoing) {
   const int ranks = static_cast<int>(outgoing.size());
-  std::vector<int> send_bytes(ranks), receive_bytes(ranks), send_offsets(ranks),
-      receive_offsets(ranks);
-  std::size_t total_send = 0;
-  for (int r = 0; r < ranks; ++r) {
-    send_offsets[r] = to_int(total_send);
-    send_bytes[r] = to_int(outgoing[r].size() * sizeof(T));
-    total_send += outgoing[r].size() * sizeof(T);
-  }
+  std::vector<int> send_bytes(ranks), receive_bytes(ranks), send_offsets, receive_offsets;
+  for (int r = 0; r < ranks; ++r) send_bytes[r] = to_int(outgoing[r].size() * sizeof(T));
+  const std::size_t total_send = offsets_of(send_bytes, send_offsets);
   check(MPI_Alltoall(send_bytes.data(), 1, MPI_INT, receive_bytes.data(), 1, MPI_INT, communicator),
         "MPI_Alltoall");
-  std::size_t total_receive = 0;
-  for (int r = 0; r < ranks; ++r) {
-    receive_offsets[r] = to_int(total_receive);
-    total_receive += static_cast<std::size_t>(receive_bytes[r]);
-  }
+  const std::size_t total_receive = offsets_of(receive_bytes, receive_offsets);
   std::vector<unsigned char> send(total_send);
   for (int r = 0; r < ranks; ++r) {
     if (!outgoing[r].empty())
@@ -83,18 +85,11 @@ std::vector<T> all_to_all(MPI_Comm communicator, const std::vector<std::vector<T
 
 // Every rank's `local`, in rank order, on rank 0 (empty elsewhere).
 template <class T>
-std::vector<T> gather_on_root(MPI_Comm communicator, int rank, int ranks,
-                              const std::vector<T>& local) {
+std::vector<T> gather_on_root(MPI_Comm communicator, int ranks, const std::vector<T>& local) {
   const int bytes = to_int(local.size() * sizeof(T));
-  std::vector<int> counts(ranks), offsets(ranks);
+  std::vector<int> counts(ranks, 0), offsets;
   check(MPI_Gather(&bytes, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, communicator), "MPI_Gather");
-  std::size_t total = 0;
-  if (rank == 0) {
-    for (int r = 0; r < ranks; ++r) {
-      offsets[r] = to_int(total);
-      total += static_cast<std::size_t>(counts[r]);
-    }
-  }
+  const std::size_t total = offsets_of(counts, offsets);  // zero counts off rank 0
   std::vector<T> all(total / sizeof(T));
   check(MPI_Gatherv(local.data(), bytes, MPI_BYTE, all.data(), counts.data(), offsets.data(),
                     MPI_BYTE, 0, communicator),
@@ -106,14 +101,10 @@ std::vector<T> gather_on_root(MPI_Comm communicator, int rank, int ranks,
 template <class T>
 std::vector<T> gather_on_all(MPI_Comm communicator, int ranks, const std::vector<T>& local) {
   const int bytes = to_int(local.size() * sizeof(T));
-  std::vector<int> counts(ranks), offsets(ranks);
+  std::vector<int> counts(ranks), offsets;
   check(MPI_Allgather(&bytes, 1, MPI_INT, counts.data(), 1, MPI_INT, communicator),
         "MPI_Allgather");
-  std::size_t total = 0;
-  for (int r = 0; r < ranks; ++r) {
-    offsets[r] = to_int(total);
-    total += static_cast<std::size_t>(counts[r]);
-  }
+  const std::size_t total = offsets_of(counts, offsets);
   std::vector<T> all(total / sizeof(T));
   check(MPI_Allgatherv(local.data(), bytes, MPI_BYTE, all.data(), counts.data(), offsets.data(),
                        MPI_BYTE, communicator),
@@ -159,18 +150,20 @@ MpiRankExchange::MpiRankExchange(MPI_Comm communicator, const CellGrid& grid, do
   decomposition_ = SlabDecomposition(grid, SlabDecomposition::longest_axis(grid), rank_count_);
 }
 
-double MpiRankExchange::coordinate(const Vector3d& position) const {
-  const int axis = decomposition_.axis();
-  return axis == 0 ? position.x : (axis == 1 ? position.y : position.z);
-}
-
-std::vector<std::uint64_t> MpiRankExchange::layer_histogram(
+std::vector<std::uint64_t> MpiRankExchange::local_layer_costs(
     const ParticleState& state, const std::vector<std::uint8_t>& counted) const {
   std::vector<std::uint64_t> counts(decomposition_.layer_count(), 0);
   for (std::size_t i = 0; i < state.size(); ++i) {
     if (!counted.empty() && counted[i] == 0) continue;
-    counts[decomposition_.layer_of(coordinate(state.position[i]))] += cost_of(state.kind[i]);
+    counts[decomposition_.layer_of(decomposition_.coordinate(state.position[i]))] +=
+        cost_of(state.kind[i]);
   }
+  return counts;
+}
+
+std::vector<std::uint64_t> MpiRankExchange::layer_costs(
+    const ParticleState& state, const std::vector<std::uint8_t>& counted) const {
+  std::vector<std::uint64_t> counts = local_layer_costs(state, counted);
   check(MPI_Allreduce(MPI_IN_PLACE, counts.data(), static_cast<int>(counts.size()), MPI_UINT64_T,
                       MPI_SUM, communicator_),
         "MPI_Allreduce");
@@ -178,15 +171,11 @@ std::vector<std::uint64_t> MpiRankExchange::layer_histogram(
 }
 
 ParticleState MpiRankExchange::select_part(const ParticleState& all) {
-  // Every rank holds `all`: the histogram is the local one (no communication needed), the same
-  // on every rank.
-  std::vector<std::uint64_t> counts(decomposition_.layer_count(), 0);
-  for (std::size_t i = 0; i < all.size(); ++i)
-    counts[decomposition_.layer_of(coordinate(all.position[i]))] += cost_of(all.kind[i]);
-  decomposition_.balance(counts);
+  // Every rank holds `all`: the local costs (no communication needed) are the same everywhere.
+  decomposition_.balance(local_layer_costs(all, {}));
   ParticleState part;
   for (std::size_t i = 0; i < all.size(); ++i) {
-    if (decomposition_.owner_of(coordinate(all.position[i])) == rank_)
+    if (decomposition_.owner_of(decomposition_.coordinate(all.position[i])) == rank_)
       append(part, pack(all, i), !all.previous_velocity.empty());
   }
   steps_since_rebalance_ = 0;
@@ -194,10 +183,11 @@ ParticleState MpiRankExchange::select_part(const ParticleState& all) {
 }
 
 std::string MpiRankExchange::describe() {
-  double counts[4] = {static_cast<double>(migrants_received_),
+  double counts[3] = {static_cast<double>(migrants_received_),
                       static_cast<double>(body_migrants_received_),
-                      static_cast<double>(halo_received_), static_cast<double>(exchanges_)};
+                      static_cast<double>(halo_received_)};
   sum(counts, 3);
+  const double exchanges = static_cast<double>(exchanges_);  // the same on every rank
   double slowest = exchange_seconds_;
   maximum(&slowest, 1);
   std::ostringstream text;
@@ -208,17 +198,18 @@ std::string MpiRankExchange::describe() {
   text << " m; " << rebalance_count_ << " rebalances; " << static_cast<std::uint64_t>(counts[0])
        << " particles changed rank (" << static_cast<std::uint64_t>(counts[1])
        << " body particles); halo "
-       << static_cast<std::uint64_t>(counts[3] > 0 ? counts[2] / (counts[3] * rank_count_) : 0.0)
+       << static_cast<std::uint64_t>(exchanges > 0 ? counts[2] / (exchanges * rank_count_) : 0.0)
        << " particles per rank and step; exchanges " << std::setprecision(3) << slowest
        << " s on the slowest rank";
   return text.str();
 }
 
-void MpiRankExchange::rebalance_if_uneven(const ParticleState& owned_state) {
+void MpiRankExchange::rebalance_if_uneven(const ParticleState& state,
+                                          const std::vector<std::uint8_t>& owned) {
   ++steps_since_rebalance_;
   if (steps_since_rebalance_ < static_cast<std::uint64_t>(kRebalanceInterval)) return;
   std::uint64_t cost = 0;
-  for (const std::uint32_t kind : owned_state.kind) cost += cost_of(kind);
+  for (std::size_t i = 0; i < state.size(); ++i) cost += owned[i] ? cost_of(state.kind[i]) : 0;
   double counts[2] = {static_cast<double>(cost), 0.0};
   counts[1] = counts[0];
   check(MPI_Allreduce(MPI_IN_PLACE, &counts[0], 1, MPI_DOUBLE, MPI_MAX, communicator_),
@@ -229,7 +220,7 @@ void MpiRankExchange::rebalance_if_uneven(const ParticleState& owned_state) {
   steps_since_rebalance_ = 0;
   if (mean <= 0.0 || counts[0] <= kImbalanceTolerance * mean) return;
   // Cut again where that takes a twentieth off the costliest part (whole layers may allow less).
-  const std::vector<std::uint64_t> costs = layer_histogram(owned_state, {});
+  const std::vector<std::uint64_t> costs = layer_costs(state, owned);
   SlabDecomposition candidate = decomposition_;
   candidate.balance(costs);
   if (static_cast<double>(candidate.largest_part(costs)) >
@@ -243,26 +234,25 @@ void MpiRankExchange::exchange(ParticleState& state, std::vector<std::uint8_t>& 
                                const std::vector<std::uint8_t>& drop, MemberSprings springs) {
   const double start = MPI_Wtime();
   const bool verlet = !state.previous_velocity.empty();
-  // 1. This rank's particles, without last step's halo and the flagged ones.
-  ParticleState owned;
-  for (std::size_t i = 0; i < state.size(); ++i) {
-    if (halo[i] == 0 && drop[i] == 0) append(owned, pack(state, i), verlet);
-  }
-  rebalance_if_uneven(owned);
+  // 1. This rank's particles: not last step's halo, not flagged.
+  std::vector<std::uint8_t> owned(state.size());
+  for (std::size_t i = 0; i < state.size(); ++i) owned[i] = halo[i] == 0 && drop[i] == 0;
+  rebalance_if_uneven(state, owned);
 
   // 2. Migrants to their owners, with their springs.
   std::vector<std::vector<PackedParticle>> migrants(rank_count_);
   std::vector<std::vector<PackedSprings>> migrant_springs(rank_count_);
   ParticleState kept;
-  for (std::size_t i = 0; i < owned.size(); ++i) {
-    const int owner = decomposition_.owner_of(coordinate(owned.position[i]));
+  for (std::size_t i = 0; i < state.size(); ++i) {
+    if (!owned[i]) continue;
+    const int owner = decomposition_.owner_of(decomposition_.coordinate(state.position[i]));
     if (owner == rank_) {
-      append(kept, pack(owned, i), verlet);
+      append(kept, pack(state, i), verlet);
       continue;
     }
-    migrants[owner].push_back(pack(owned, i));
-    const std::uint32_t member = owned.id[i] - springs.first_member_id;
-    if (springs.records && particle_type(owned.kind[i]) == ParticleType::body &&
+    migrants[owner].push_back(pack(state, i));
+    const std::uint32_t member = state.id[i] - springs.first_member_id;
+    if (springs.records && particle_type(state.kind[i]) == ParticleType::body &&
         member < springs.member_count) {
       PackedSprings packed{member, {}};
       std::memcpy(packed.records, springs.records + std::size_t{member} * kContactCapacity,
@@ -284,7 +274,7 @@ void MpiRankExchange::exchange(ParticleState& state, std::vector<std::uint8_t>& 
   // slab they are within halo_width_ of.
   std::vector<std::vector<PackedParticle>> copies(rank_count_);
   for (std::size_t i = 0; i < kept.size(); ++i) {
-    const double x = coordinate(kept.position[i]);
+    const double x = decomposition_.coordinate(kept.position[i]);
     if (!decomposition_.near_boundary(rank_, x, halo_width_)) continue;
     for (int r = 0; r < rank_count_; ++r) {
       if (r != rank_ && decomposition_.within(r, x, halo_width_))
@@ -357,7 +347,7 @@ void MpiRankExchange::gather_particles(ParticleState& state) {
   std::vector<PackedParticle> local(state.size());
   for (std::size_t i = 0; i < state.size(); ++i) local[i] = pack(state, i);
   const bool verlet = !state.previous_velocity.empty();
-  const std::vector<PackedParticle> all = gather_on_root(communicator_, rank_, rank_count_, local);
+  const std::vector<PackedParticle> all = gather_on_root(communicator_, rank_count_, local);
   ParticleState gathered;
   for (const PackedParticle& p : all) append(gathered, p, verlet);
   state = std::move(gathered);
@@ -372,7 +362,7 @@ void MpiRankExchange::gather_springs(std::vector<ContactRecord>& records,
     std::memcpy(packed.records, records.data() + m * kContactCapacity, sizeof(packed.records));
     local.push_back(packed);
   }
-  for (const PackedSprings& packed : gather_on_root(communicator_, rank_, rank_count_, local)) {
+  for (const PackedSprings& packed : gather_on_root(communicator_, rank_count_, local)) {
     std::memcpy(records.data() + std::size_t{packed.member} * kContactCapacity, packed.records,
                 sizeof(packed.records));
   }

@@ -50,12 +50,14 @@ class MpiRankExchange final : public RankExchange {
   static constexpr int kRebalanceInterval = 20;
 
  private:
-  double coordinate(const Vector3d& position) const;
-  // Cost per layer along the split axis over all ranks, from each rank's `state` where
-  // `counted` (empty: all) is nonzero.
-  std::vector<std::uint64_t> layer_histogram(const ParticleState& state,
-                                             const std::vector<std::uint8_t>& counted) const;
-  void rebalance_if_uneven(const ParticleState& owned_state);
+  // Cost per layer along the split axis of this rank's `state` where `counted` (empty: all) is
+  // nonzero; layer_costs sums it over all ranks.
+  std::vector<std::uint64_t> local_layer_costs(const ParticleState& state,
+                                               const std::vector<std::uint8_t>& counted) const;
+  std::vector<std::uint64_t> layer_costs(const ParticleState& state,
+                                         const std::vector<std::uint8_t>& counted) const;
+  // Every kRebalanceInterval exchanges: cuts again from the particles of `state` with owned[i].
+  void rebalance_if_uneven(const ParticleState& state, const std::vector<std::uint8_t>& owned);
 
   MPI_Comm communicator_;
   int rank_ = 0;

@@ -7,14 +7,6 @@
 
 namespace scree::distributed {
 
-namespace {
-
-double component(const Vector3d& v, int axis) {
-  return axis == 0 ? v.x : (axis == 1 ? v.y : v.z);
-}
-
-}  // namespace
-
 SlabDecomposition::SlabDecomposition(const CellGrid& grid, int axis, int rank_count)
     : axis_(axis),
       layer_count_(grid.counts[axis]),
