@@ -23,6 +23,15 @@ strip "$carry/tools/scree-gencase"
 for optional in shared prebuilt.tar.xz bodies; do
   [ -e "$build/$optional" ] && cp -r "$build/$optional" "$carry/"
 done
+# GPU ranks (gpu_rank_tests): the test, the solver built with MPI and Open MPI itself, compressed
+# (run.sh unpacks them).
+if [ -e "$build/mpi/mpi.tar.xz" ] && [ -e "$build/tests/gpu/gpu_rank_tests" ]; then
+  mkdir -p "$carry/mpi"
+  cp "$build/mpi/mpi.tar.xz" "$carry/mpi/"
+  strip -o "$carry/mpi/scree-solver" "$build/mpi/scree-solver"
+  strip -o "$carry/mpi/gpu_rank_tests" "$build/tests/gpu/gpu_rank_tests"
+  xz -T"$(nproc)" -9 "$carry/mpi/scree-solver" "$carry/mpi/gpu_rank_tests"
+fi
 if [ -n "$baseline" ]; then
   mkdir -p "$carry/baseline"
   strip -o "$carry/baseline/scree-solver" "$baseline"

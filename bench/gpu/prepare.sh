@@ -6,6 +6,8 @@
 #                            libc/libstdc++/libgomp/libz)
 #   build-gpu/tools/         scree-gencase (no geometry, no CUDA) and the shared libraries the
 #                            GPU machine lacks (libtinyxml2; libgomp and libz as a precaution)
+#   build-gpu/mpi/           a second scree-solver built with MPI (from build-gpu-mpi) and this
+#                            machine's Open MPI packed by mpi_bundle.sh, for gpu_rank_tests
 # Usage: bench/gpu/prepare.sh [build folder]
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -13,7 +15,15 @@ build=${1:-build-gpu}
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSCREE_SOLVER_ONLY=ON -DSCREE_WITH_MPI=OFF \
   "-DSCREE_TEST_DIRECTORIES=solver;gpu" > /tmp/scree-gpu-configure.log
 cmake --build "$build" --target scree-solver gpu_parity_tests gpu_memory_tests \
-  gpu_body_parity_tests gpu_validation_tests scree-measure scree-validate-dem -j2
+  gpu_body_parity_tests gpu_validation_tests gpu_rank_tests scree-measure scree-validate-dem -j2
+if command -v orterun > /dev/null; then
+  cmake -S . -B "$build-mpi" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSCREE_SOLVER_ONLY=ON \
+    -DSCREE_WITH_MPI=ON -DSCREE_TEST_DIRECTORIES=solver > /tmp/scree-gpu-mpi-configure.log
+  cmake --build "$build-mpi" --target scree-solver -j2
+  mkdir -p "$build/mpi"
+  cp "$build-mpi/solver/scree-solver" "$build/mpi/scree-solver"
+  bash bench/gpu/mpi_bundle.sh "$build/mpi"
+fi
 cmake -S . -B "$build-gencase" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSCREE_WITH_CUDA=OFF \
   -DSCREE_WITH_GEOMETRY=OFF -DSCREE_WITH_POSTPROC=OFF -DSCREE_TEST_DIRECTORIES=solver \
   > /tmp/scree-gpu-gencase-configure.log

@@ -45,6 +45,29 @@ if [ "${SCREE_BENCH_TESTS:-1}" != 0 ]; then
     SCREE_GPU_CASES="$work/cases" "$build/tests/gpu/$test" --durations yes 2>&1 |
       tee "$out/$test.log" || status=1
   done
+  # GPU ranks through the Open MPI carried in $build/mpi (carry.sh), or this machine's.
+  if [ -e "$build/mpi/mpi.tar.xz" ]; then
+    echo "== gpu_rank_tests"
+    mkdir -p "$work/mpi"
+    # Compressed in a carry folder, as built in a prepare.sh folder.
+    for file in mpi/scree-solver tests/gpu/gpu_rank_tests; do
+      name=$(basename "$file")
+      if [ -e "$build/mpi/$name.xz" ]; then
+        xz -dc "$build/mpi/$name.xz" > "$work/mpi/$name"
+      else
+        cp "$build/$file" "$work/mpi/$name"
+      fi
+      chmod +x "$work/mpi/$name"
+    done
+    (bash bench/gpu/mpi_unpack.sh "$build/mpi/mpi.tar.xz" "$work/mpi/open-mpi" &&
+      source "$work/mpi/open-mpi/mpi.env" &&
+      SCREE_GPU_CASES="$work/cases" SCREE_GPU_RANK_SOLVER="$work/mpi/scree-solver" \
+        "$work/mpi/gpu_rank_tests" --durations yes) 2>&1 | tee "$out/gpu_rank_tests.log" || status=1
+  elif [ -x "$build/tests/gpu/gpu_rank_tests" ]; then
+    echo "== gpu_rank_tests"
+    SCREE_GPU_CASES="$work/cases" "$build/tests/gpu/gpu_rank_tests" --durations yes 2>&1 |
+      tee "$out/gpu_rank_tests.log" || status=1
+  fi
   if [ "${SCREE_BENCH_VALIDATION:-1}" != 0 ]; then
     echo "== gpu_validation_tests (tests/validation with --backend gpu)"
     mkdir -p "$work/validation"

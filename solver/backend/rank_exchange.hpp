@@ -30,11 +30,24 @@ struct MemberSprings {
   std::uint32_t member_count = 0;
 };
 
+// The particles of a rank that the next exchange leaves alone: those whose coordinate c on `axis`
+// has lower <= c < upper are inside the rank's part and in no other rank's halo. A backend that
+// keeps its particles elsewhere (the CUDA backend) hands exchange() only the others, unless
+// `everything` is set: that exchange may move the part boundaries and must see every particle.
+struct ExchangeInterior {
+  int axis = 0;
+  double lower = 0.0;
+  double upper = 0.0;
+  bool everything = true;
+};
+
 class RankExchange {
  public:
   virtual ~RankExchange() = default;
   virtual int rank() const = 0;
   virtual int rank_count() const = 0;
+  // This rank's index among the ranks on its host (one GPU per rank: the device to use).
+  virtual int host_rank() const = 0;
 
   // From the whole set of particles (every rank reads the same case or frame): divides the domain
   // by cost and returns the particles of this rank's part.
@@ -49,8 +62,12 @@ class RankExchange {
   // (halo[i] != 0); particles with drop[i] != 0 are removed. Sends the particles that left this
   // rank's part (with their springs) to their new owners, takes in those that entered it, may
   // move the part boundaries to even out the counts, and appends the new halo (halo[i] = 1).
+  // `state` may also be only the particles outside interior() (with their halo and drop
+  // entries): the result is then the set that replaces them.
   virtual void exchange(ParticleState& state, std::vector<std::uint8_t>& halo,
                         const std::vector<std::uint8_t>& drop, MemberSprings springs) = 0;
+  // What the next exchange() needs to see (above).
+  virtual ExchangeInterior interior() const = 0;
 
   // Combined over all ranks in place; every rank gets the same bits.
   virtual void sum(double* values, std::size_t count) = 0;

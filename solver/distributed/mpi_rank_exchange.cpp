@@ -147,6 +147,11 @@ MpiRankExchange::MpiRankExchange(MPI_Comm communicator, const CellGrid& grid, do
     : communicator_(communicator), halo_width_(halo_width) {
   check(MPI_Comm_rank(communicator_, &rank_), "MPI_Comm_rank");
   check(MPI_Comm_size(communicator_, &rank_count_), "MPI_Comm_size");
+  MPI_Comm host = MPI_COMM_NULL;
+  check(MPI_Comm_split_type(communicator_, MPI_COMM_TYPE_SHARED, rank_, MPI_INFO_NULL, &host),
+        "MPI_Comm_split_type");
+  check(MPI_Comm_rank(host, &host_rank_), "MPI_Comm_rank");
+  check(MPI_Comm_free(&host), "MPI_Comm_free");
   decomposition_ = SlabDecomposition(grid, SlabDecomposition::longest_axis(grid), rank_count_);
 }
 
@@ -290,6 +295,22 @@ void MpiRankExchange::exchange(ParticleState& state, std::vector<std::uint8_t>& 
   std::fill(halo.begin(), halo.begin() + static_cast<std::ptrdiff_t>(owned_count), std::uint8_t{0});
   state = std::move(kept);
   exchange_seconds_ += MPI_Wtime() - start;
+}
+
+ExchangeInterior MpiRankExchange::interior() const {
+  // The complement of SlabDecomposition::near_boundary within this rank's slab.
+  const bool periodic = decomposition_.periodic();
+  const double unbounded = std::numeric_limits<double>::max();
+  ExchangeInterior interior;
+  interior.axis = decomposition_.axis();
+  interior.lower =
+      rank_ > 0 || periodic ? decomposition_.lower_bound(rank_) + halo_width_ : -unbounded;
+  interior.upper = rank_ < rank_count_ - 1 || periodic
+                       ? decomposition_.upper_bound(rank_) - halo_width_
+                       : unbounded;
+  interior.everything =
+      steps_since_rebalance_ + 1 >= static_cast<std::uint64_t>(kRebalanceInterval);
+  return interior;
 }
 
 void MpiRankExchange::sum(double* values, std::size_t count) {

@@ -23,6 +23,7 @@ class MpiRankExchange final : public RankExchange {
 
   int rank() const override { return rank_; }
   int rank_count() const override { return rank_count_; }
+  int host_rank() const override { return host_rank_; }
   const SlabDecomposition& decomposition() const { return decomposition_; }
   // Times the slab cuts moved (the run's rebalancing).
   std::uint64_t rebalance_count() const { return rebalance_count_; }
@@ -32,6 +33,7 @@ class MpiRankExchange final : public RankExchange {
   std::string describe() override;
   void exchange(ParticleState& state, std::vector<std::uint8_t>& halo,
                 const std::vector<std::uint8_t>& drop, MemberSprings springs) override;
+  ExchangeInterior interior() const override;
   void sum(double* values, std::size_t count) override;
   void maximum(double* values, std::size_t count) override;
   void minimum(double* values, std::size_t count) override;
@@ -62,6 +64,7 @@ class MpiRankExchange final : public RankExchange {
   MPI_Comm communicator_;
   int rank_ = 0;
   int rank_count_ = 1;
+  int host_rank_ = 0;
   double halo_width_ = 0.0;
   SlabDecomposition decomposition_;
   std::uint64_t steps_since_rebalance_ = 0;

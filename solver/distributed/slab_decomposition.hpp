@@ -23,6 +23,7 @@ class SlabDecomposition {
   int axis() const { return axis_; }
   int rank_count() const { return static_cast<int>(cuts_.size()) - 1; }
   int layer_count() const { return layer_count_; }
+  bool periodic() const { return periodic_; }
   // A position's coordinate on the split axis.
   double coordinate(const Vector3d& position) const { return component(position, axis_); }
   static double component(const Vector3d& v, int axis) {

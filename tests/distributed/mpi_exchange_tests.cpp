@@ -188,6 +188,55 @@ TEST_CASE("a step report combines the ranks' lost and non-finite particles", "[d
   CHECK(report.non_finite_what == "velocity is NaN on rank 1");
 }
 
+// The CUDA backend hands exchange() only the particles outside interior(); the interior ones plus
+// that result must be what the whole state gives.
+TEST_CASE("an exchange of the particles outside the interior gives the whole exchange's result",
+          "[distributed][mpi]") {
+  for (const bool periodic : {false, true}) {
+    MpiRankExchange whole(MPI_COMM_WORLD, line_grid(periodic), kHaloWidth);
+    MpiRankExchange outside(MPI_COMM_WORLD, line_grid(periodic), kHaloWidth);
+    const int rank = whole.rank();
+    CHECK(whole.host_rank() == rank);  // one host
+    ParticleState state = whole.select_part(line_of_particles());
+    outside.select_part(line_of_particles());
+    // Particle 14 moves to rank 0's slab, 25 to the middle of rank 2's slab.
+    for (std::size_t i = 0; i < state.size(); ++i) {
+      if (state.id[i] == 14) state.position[i].x = 0.55;
+      if (state.id[i] == 25) state.position[i].x = 2.45;
+    }
+    const scree::ExchangeInterior interior = outside.interior();
+    CHECK(interior.axis == 0);
+    CHECK_FALSE(interior.everything);
+    ParticleState inside, rest;
+    for (std::size_t i = 0; i < state.size(); ++i) {
+      const double x = state.position[i].x;
+      ParticleState& target = x >= interior.lower && x < interior.upper ? inside : rest;
+      target.id.push_back(state.id[i]);
+      target.kind.push_back(state.kind[i]);
+      target.position.push_back(state.position[i]);
+      target.velocity.push_back(state.velocity[i]);
+      target.density.push_back(state.density[i]);
+    }
+    CHECK(inside.size() > 0);
+    std::vector<std::uint8_t> halo(state.size(), 0), drop(state.size(), 0);
+    whole.exchange(state, halo, drop, {});
+    std::vector<std::uint8_t> rest_halo(rest.size(), 0), rest_drop(rest.size(), 0);
+    outside.exchange(rest, rest_halo, rest_drop, {});
+    std::set<std::uint32_t> owned = ids(rest, rest_halo, false);
+    owned.insert(inside.id.begin(), inside.id.end());
+    CHECK(owned.size() == inside.size() + ids(rest, rest_halo, false).size());
+    CHECK(owned == ids(state, halo, false));
+    CHECK(ids(rest, rest_halo, true) == ids(state, halo, true));
+    // The exchange that may cut again (the kRebalanceInterval-th) asks for every particle.
+    for (int step = 2; step < MpiRankExchange::kRebalanceInterval; ++step) {
+      CHECK_FALSE(outside.interior().everything);
+      std::vector<std::uint8_t> none(rest.size(), 0);
+      outside.exchange(rest, rest_halo, none, {});
+    }
+    CHECK(outside.interior().everything);
+  }
+}
+
 TEST_CASE("uneven parts are cut again", "[distributed][mpi]") {
   MpiRankExchange exchange(MPI_COMM_WORLD, line_grid(false), kHaloWidth);
   const int rank = exchange.rank();

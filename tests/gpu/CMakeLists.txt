@@ -14,6 +14,13 @@ if(TARGET scree_cuda_backend)
     SOURCES gpu_body_parity_tests.cpp ${CMAKE_CURRENT_SOURCE_DIR}/../bodies/dem_scene.cpp
             ${scree_gpu_test_support}
     LIBRARIES scree_solver_app TIMEOUT 900)
+  # The CUDA backend on several ranks, through an MPI launcher (skips without one).
+  scree_add_test(NAME gpu_rank_tests LABELS parity
+    SOURCES gpu_rank_tests.cpp ${scree_gpu_test_support}
+    LIBRARIES scree_solver_app TIMEOUT 900)
+  target_compile_definitions(gpu_rank_tests PRIVATE
+    SCREE_SOLVER_EXECUTABLE="$<TARGET_FILE:scree-solver>")
+  add_dependencies(gpu_rank_tests scree-solver)
   # With gencase in the build the parity test builds its cases from cases/*/case.xml in memory;
   # without it (SCREE_SOLVER_ONLY) it reads case directories from $SCREE_GPU_CASES.
   if(TARGET scree_gencase_core)

@@ -3,7 +3,7 @@
 # statically, so the solver needs only the driver on the GPU machine.
 find_package(CUDAToolkit REQUIRED)
 
-add_library(scree_cuda_backend STATIC cuda_backend.cu)
+add_library(scree_cuda_backend STATIC cuda_backend.cu cuda_memory.cu)
 target_link_libraries(scree_cuda_backend PUBLIC scree_cpu_backend scree_physics CUDA::cudart_static)
 set_target_properties(scree_cuda_backend PROPERTIES CUDA_SEPARABLE_COMPILATION OFF
                                                     POSITION_INDEPENDENT_CODE ON)

@@ -19,6 +19,9 @@
 // 304 B per body particle (offset, slot, fluid and contact force, contact and near weights, two
 // sets of 8 contact springs) and 692 B per body; their step follows OpenmpBackend::step_symplectic
 // (advance_with_bodies below).
+// On several ranks (join_ranks; rank_staging.cuh) each step opens with the exchange of migrants
+// and halo through pinned host memory; the arrays then hold this rank's particles and its halo,
+// with room to spare (kRankHeadroom), and a halo mask (2 B per particle with its sort target).
 #include <cuda_runtime.h>
 
 #include <algorithm>
@@ -30,14 +33,18 @@
 #include <limits>
 #include <map>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "solver/backend/cuda/cuda_backend.hpp"
 #include "solver/backend/cuda/cuda_check.hpp"
+#include "solver/backend/cuda/cuda_memory.cuh"
 #include "solver/backend/cuda/cuda_rigid_bodies.cuh"
 #include "solver/backend/cuda/device_buffer.hpp"
 #include "solver/backend/cuda/phase_timer.hpp"
+#include "solver/backend/cuda/rank_staging.cuh"
 #include "solver/backend/cuda/step_kernels.cuh"
+#include "solver/backend/rank_exchange.hpp"
 #include "solver/backend/time_step_choice.hpp"
 #include "solver/integrators/time_step.hpp"
 #include "solver/physics/kernels/cubic_spline.hpp"
@@ -47,50 +54,20 @@ namespace scree {
 
 namespace {
 
+using cuda::device_name;
 using cuda::DeviceBuffer;
+using cuda::gibibytes;
+using cuda::key_bits;
+using cuda::kStateBytes;
+using cuda::per_particle_bytes;
+using cuda::sort_scratch_bytes;
 
-constexpr std::size_t kStateBytes = sizeof(Vector3d) + sizeof(float4);
-
-std::size_t per_particle_bytes(const SolverSettings& settings) {
-  std::size_t bytes = 2 * kStateBytes + 2 * sizeof(std::uint32_t) + 4 * sizeof(std::uint32_t) +
-                      sizeof(std::uint8_t);
-  if (settings.step_algorithm == StepAlgorithm::verlet) bytes += sizeof(float4);
-  return bytes;
-}
-
-int key_bits(std::uint32_t cell_count) {  // keys go up to cell_count (the flagged particles)
-  int bits = 1;
-  while (bits < 32 && (std::uint64_t{1} << bits) <= cell_count) ++bits;
-  return bits;
-}
-
-std::size_t sort_scratch_bytes(std::size_t count, std::uint32_t cell_count) {
-  const int items = static_cast<int>(std::min<std::size_t>(
-      std::max<std::size_t>(count, 1), static_cast<std::size_t>(std::numeric_limits<int>::max())));
-  cub::DoubleBuffer<std::uint32_t> keys(nullptr, nullptr);
-  cub::DoubleBuffer<std::uint32_t> values(nullptr, nullptr);
-  std::size_t bytes = 0;
-  SCREE_CUDA_CHECK(cub::DeviceRadixSort::SortPairs(nullptr, bytes, keys, values, items, 0,
-                                                   key_bits(cell_count)));
-  return bytes;
-}
-
-std::string gibibytes(std::size_t bytes) {
-  char text[32];
-  std::snprintf(text, sizeof(text), "%.2f GiB",
-                static_cast<double>(bytes) / (1024.0 * 1024 * 1024));
-  return text;
-}
-
-std::string device_name() {
-  int device = 0;
-  cudaDeviceProp properties{};
-  if (cudaGetDevice(&device) != cudaSuccess ||
-      cudaGetDeviceProperties(&properties, device) != cudaSuccess) {
-    return "the GPU";
-  }
-  return properties.name;
-}
+// On several ranks: the halo mask and its sort target.
+constexpr std::size_t kRankBytes = 2 * sizeof(std::uint8_t);
+// On several ranks the arrays leave room for the halo and the migrants of the coming steps: a
+// part of n particles gets n * kRankHeadroom + kRankSpareParticles entries (grown when short).
+constexpr double kRankHeadroom = 1.25;
+constexpr std::size_t kRankSpareParticles = 4096;
 
 class CudaBackend final : public Backend {
  public:
@@ -113,8 +90,12 @@ class CudaBackend final : public Backend {
       throw std::invalid_argument("the CUDA backend takes at most 2^31-1 particles, got " +
                                   std::to_string(count));
     }
-    allocate(count);
+    allocate(exchange_ ? static_cast<std::size_t>(kRankHeadroom * static_cast<double>(count)) +
+                             kRankSpareParticles
+                       : count);
     count_ = static_cast<std::uint32_t>(count);
+    halo_count_ = 0;
+    if (exchange_) SCREE_CUDA_CHECK(cudaMemset(halo_.data(), 0, halo_.bytes()));
     if (count == 0) return;
     std::vector<float4> packed(count);
     for (std::size_t i = 0; i < count; ++i) {
@@ -147,14 +128,30 @@ class CudaBackend final : public Backend {
           "follows its predictor and corrector); change StepAlgorithm or set "
           "RigidAlgorithm=\"fixed\"");
     }
+    if (exchange_ && system.body_count() > 0 && system.algorithm != bodies::RigidAlgorithm::fixed) {
+      throw std::runtime_error(
+          "moving rigid bodies on several GPU ranks are not supported: run the case on one GPU "
+          "(without mpirun) or on CPU ranks (--backend cpu)");
+    }
     bodies_.load(system, settings_.grid.period);
+  }
+
+  // One GPU per rank: the host's ranks take its devices in turn.
+  void join_ranks(RankExchange& exchange, double reach) override {
+    exchange_ = &exchange;
+    motion_limit_ = 0.125 * reach;  // as OpenmpBackend::join_ranks
+    const int device = exchange.host_rank() % cuda_device_count();
+    SCREE_CUDA_CHECK(cudaSetDevice(device));
   }
   void store_bodies(bodies::BodySystem& system) const override { bodies_.store(system); }
 
   void store(ParticleState& state) const override {
     const std::size_t count = count_;
     state.resize(count, verlet());
-    if (count == 0) return;
+    if (count == 0) {
+      if (exchange_) exchange_->gather_particles(state);
+      return;
+    }
     std::vector<float4> packed(count);
     download(state.position.data(), position_.data(), count);
     download(packed.data(), velocity_density_.data(), count);
@@ -175,10 +172,17 @@ class CudaBackend final : public Backend {
     // as the OpenMP backend stores them.
     std::vector<std::uint8_t> flags(count);
     download(flags.data(), flags_.data(), count);
+    if (exchange_) {  // and without the halo; every rank's particles on rank 0
+      std::vector<std::uint8_t> halo(count);
+      download(halo.data(), halo_.data(), count);
+      for (std::size_t i = 0; i < count; ++i) flags[i] |= halo[i];
+    }
     state = without_flagged(state, flags);
+    if (exchange_) exchange_->gather_particles(state);
   }
 
-  std::size_t particle_count() const override { return count_; }
+  // The particles this rank advances for the run (its halo aside).
+  std::size_t particle_count() const override { return count_ - halo_count_; }
 
   double bytes_per_particle() const override {
     return capacity_ > 0 ? static_cast<double>(allocated_bytes_ + bodies_.allocated_bytes()) /
@@ -189,6 +193,7 @@ class CudaBackend final : public Backend {
   StepReport step(double time, std::uint64_t step_index) override {
     StepReport report;
     timer_.begin_step();
+    if (exchange_) exchange_with_ranks();
     sort_by_cell();
     FluidModel model = settings_.model;
     model.gravity = gravity_at(settings_, time);
@@ -199,6 +204,7 @@ class CudaBackend final : public Backend {
       advance_with_kernel<false>(model, time, step_index, report);
     }
     report_checks(time + report.time_step, report);
+    if (exchange_) exchange_->combine_report(report);
     timer_.mark("report");
     timer_.end_step();
     return report;
@@ -216,8 +222,10 @@ class CudaBackend final : public Backend {
     SCREE_CUDA_CHECK(cudaMemcpy(host, device, count * sizeof(T), cudaMemcpyDeviceToHost));
   }
 
+  // Room for `count` particles (throws CudaOutOfMemoryError when short).
   void allocate(std::size_t count) {
-    const CudaMemoryPlan plan = plan_cuda_memory(count, settings_);  // throws when short
+    const std::size_t extra = exchange_ ? kRankBytes : 0;
+    const CudaMemoryPlan plan = plan_cuda_memory(count, settings_, extra);  // throws when short
     release_all();
     try {
       position_.allocate(count, &allocated_bytes_);
@@ -235,6 +243,12 @@ class CudaBackend final : public Backend {
           &allocated_bytes_);
       counters_.allocate(1, &allocated_bytes_);
       listed_count_.allocate(1, &allocated_bytes_);
+      if (exchange_) {
+        halo_.allocate(count, &allocated_bytes_);
+        other_halo_.allocate(count, &allocated_bytes_);
+        select_scratch_.allocate(std::max<std::size_t>(staging_.select_scratch_bytes(count), 1),
+                                 &allocated_bytes_);
+      }
     } catch (const std::runtime_error& error) {
       release_all();
       throw CudaOutOfMemoryError("GPU memory: allocating " + gibibytes(plan.total_bytes) + " for " +
@@ -255,7 +269,120 @@ class CudaBackend final : public Backend {
     flags_.release();
     sort_scratch_.release();
     counters_.release();
+    for (auto* buffer : {&halo_, &other_halo_, &select_scratch_}) buffer->release();
     capacity_ = 0;
+  }
+
+  // On several ranks: room for `needed` particles, keeping the first count_ of each array (the
+  // scratch arrays hold nothing between the exchange and the sort).
+  void reserve(std::size_t needed) {
+    if (needed <= capacity_) return;
+    const std::size_t capacity =
+        static_cast<std::size_t>(kRankHeadroom * static_cast<double>(needed));
+    if (capacity > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max())) {
+      throw std::runtime_error("rank " + std::to_string(exchange_->rank()) + " would hold " +
+                               std::to_string(needed) +
+                               " particles, more than the CUDA backend takes; run on more ranks");
+    }
+    // Only what grows must fit beside what is held.
+    const std::size_t per_particle = per_particle_bytes(settings_) + kRankBytes;
+    std::size_t free_bytes = 0, total_bytes = 0;
+    SCREE_CUDA_CHECK(cudaMemGetInfo(&free_bytes, &total_bytes));
+    const std::size_t more = (capacity - capacity_) * per_particle +
+                             sort_scratch_bytes(capacity, settings_.grid.cell_count());
+    if (more + total_bytes / 50 > free_bytes) {
+      throw CudaOutOfMemoryError("GPU out of memory: rank " + std::to_string(exchange_->rank()) +
+                                     "'s part and halo grew to " + std::to_string(needed) +
+                                     " particles; growing its arrays needs " + gibibytes(more) +
+                                     " more but " + device_name() + " has " +
+                                     gibibytes(free_bytes) +
+                                     " free; run on more GPUs or coarsen dp",
+                                 capacity_);
+    }
+    auto regrow = [&](auto& buffer, std::size_t keep) {
+      std::remove_reference_t<decltype(buffer)> bigger;
+      bigger.allocate(capacity, &allocated_bytes_);
+      if (keep > 0) {
+        SCREE_CUDA_CHECK(cudaMemcpy(bigger.data(), buffer.data(), keep * sizeof(*buffer.data()),
+                                    cudaMemcpyDeviceToDevice));
+      }
+      buffer.swap(bigger);
+    };
+    for (auto* buffer : {&position_, &other_position_})
+      regrow(*buffer, buffer == &position_ ? count_ : 0);
+    for (auto* buffer : {&velocity_density_, &other_velocity_density_})
+      regrow(*buffer, buffer == &velocity_density_ ? count_ : 0);
+    if (verlet()) regrow(previous_, count_);
+    for (auto* buffer : {&kind_, &id_}) regrow(*buffer, count_);
+    for (auto& scratch : scratch_) regrow(scratch, 0);
+    for (auto* buffer : {&flags_, &halo_}) regrow(*buffer, count_);
+    regrow(other_halo_, 0);
+    sort_scratch_.allocate(
+        std::max<std::size_t>(sort_scratch_bytes(capacity, settings_.grid.cell_count()), 1),
+        &allocated_bytes_);
+    select_scratch_.allocate(std::max<std::size_t>(staging_.select_scratch_bytes(capacity), 1),
+                             &allocated_bytes_);
+    capacity_ = capacity;
+  }
+
+  // Before the sort on several ranks (rank_staging.cuh): the particles outside the exchange's
+  // interior to the host, the exchange, its result behind the particles that stay.
+  void exchange_with_ranks() {
+    const ExchangeInterior interior = exchange_->interior();
+    const cuda::StagedArrays arrays{position_.data(),
+                                    velocity_density_.data(),
+                                    kind_.data(),
+                                    id_.data(),
+                                    verlet() ? previous_.data() : nullptr,
+                                    flags_.data(),
+                                    halo_.data()};
+    const cuda::StagingScratch scratch{other_position_.data(), other_velocity_density_.data(),
+                                       scratch_[1].data(),     scratch_[3].data(),
+                                       scratch_[2].data(),     scratch_[0].data(),
+                                       other_halo_.data(),     listed_count_.data()};
+    ParticleState moving;
+    staging_.download_listed(arrays, count_, interior, scratch, select_scratch_.data(),
+                             select_scratch_.size(), moving);
+    timer_.mark("exchange-download");
+    std::vector<std::uint8_t> halo(moving.size(), 0), drop(moving.size(), 0);
+    exchange_->exchange(moving, halo, drop, {});
+    timer_.mark("exchange-mpi");
+    // With `everything` the device kept nothing.
+    const std::uint32_t offset = interior.everything ? 0 : count_;
+    if (interior.everything) count_ = 0;
+    reserve(std::size_t{offset} + moving.size());
+    const cuda::StagedArrays grown{position_.data(),
+                                   velocity_density_.data(),
+                                   kind_.data(),
+                                   id_.data(),
+                                   verlet() ? previous_.data() : nullptr,
+                                   flags_.data(),
+                                   halo_.data()};
+    staging_.upload(moving, halo, offset, grown);
+    count_ = offset + static_cast<std::uint32_t>(moving.size());
+    halo_count_ = static_cast<std::uint32_t>(std::count(halo.begin(), halo.end(), 1));
+    timer_.mark("exchange-upload");
+  }
+
+  // On several ranks: every rank's bounds, so that all take the same step.
+  TimeStepInputs combined(const cuda::StepCounters& maxima) const {
+    double bounds[2] = {maxima.maximum_force, maxima.maximum_viscous_rate};
+    if (exchange_) exchange_->maximum(bounds, 2);
+    return {bounds[0], bounds[1]};
+  }
+
+  // On several ranks: stops the run when a particle would move further in this step than the
+  // halo allows for (OpenmpBackend::check_motion_within_halo).
+  void check_motion_within_halo(double dt) {
+    if (!exchange_) return;
+    double fastest = staging_.maximum_owned_speed(velocity_density_.data(), halo_.data(), count_);
+    exchange_->maximum(&fastest, 1);
+    if (fastest * dt > motion_limit_) {
+      throw std::runtime_error(
+          "a particle moves " + std::to_string(fastest * dt) + " m in one step at " +
+          std::to_string(fastest) + " m/s, more than the " + std::to_string(motion_limit_) +
+          " m the halo between ranks allows; lower CFLnumber or run on one rank");
+    }
   }
 
   void sort_by_cell() {
@@ -305,16 +432,25 @@ class CudaBackend final : public Backend {
       SCREE_CUDA_CHECK_LAUNCH("reorder_float4_kernel");
       previous_.swap(other_velocity_density_);
     }
+    if (exchange_ && kept > 0) {
+      cuda::reorder_bytes_kernel<<<cuda::block_count(kept), cuda::kBlockSize>>>(
+          scratch_[order_index].data(), kept, halo_.data(), other_halo_.data());
+      SCREE_CUDA_CHECK_LAUNCH("reorder_bytes_kernel");
+      halo_.swap(other_halo_);
+    }
     count_ = kept;
     if (kept > 0) SCREE_CUDA_CHECK(cudaMemsetAsync(flags_.data(), 0, kept));
     if (bodies_.moving()) bodies_.index_members(kind_.data(), id_.data(), count_);
     timer_.mark("reorder");
   }
 
+  const std::uint8_t* halo_or_null() const { return exchange_ ? halo_.data() : nullptr; }
+
   cuda::DeviceParticleView view(const DeviceBuffer<Vector3d>& positions,
                                 const DeviceBuffer<float4>& velocity_density) const {
-    return {positions.data(), velocity_density.data(), kind_.data(),
-            settings_.model.equation_of_state, id_.data()};
+    return {positions.data(), velocity_density.data(),
+            kind_.data(),     settings_.model.equation_of_state,
+            id_.data(),       halo_or_null()};
   }
 
   // The step with the case's kernel; kTensile: Monaghan's artificial stress in every pass
@@ -346,8 +482,9 @@ class CudaBackend final : public Backend {
     const cuda::StepCounters initial = cuda::initial_step_counters(count_);
     SCREE_CUDA_CHECK(
         cudaMemcpyAsync(counters_.data(), &initial, sizeof(initial), cudaMemcpyHostToDevice));
-    if (count_ == 0) {
-      choose_time_step(settings_, {}, time, report);
+    if (count_ == 0) {  // (a rank may hold none for a while: it still takes part in the step)
+      choose_time_step(settings_, combined({}), time, report);
+      check_motion_within_halo(report.time_step);
       return;
     }
     const CellNeighbourWalker walker{settings_.grid, cell_begin_.data()};
@@ -368,8 +505,8 @@ class CudaBackend final : public Backend {
     cuda::StepCounters maxima{};
     download(&maxima, counters_.data(), 1);
     timer_.mark("rates");
-    const double dt = choose_time_step(
-        settings_, {maxima.maximum_force, maxima.maximum_viscous_rate}, time, report);
+    const double dt = choose_time_step(settings_, combined(maxima), time, report);
+    check_motion_within_halo(dt);
     const float rho0 = model.equation_of_state.reference_density;
     if (!verlet()) {
       cuda::symplectic_predictor_kernel<<<blocks, cuda::kBlockSize>>>(
@@ -395,12 +532,12 @@ class CudaBackend final : public Backend {
         cuda::verlet_kernel<true><<<blocks, cuda::kBlockSize>>>(
             other_velocity_density_.data(), kind_.data(), count_, dt, decoupling, rho0, limits_,
             position_.data(), velocity_density_.data(), previous_.data(), flags_.data(),
-            counters_.data(), model.shifting, other_position_.data());
+            counters_.data(), model.shifting, other_position_.data(), halo_or_null());
       } else {
         cuda::verlet_kernel<<<blocks, cuda::kBlockSize>>>(
             other_velocity_density_.data(), kind_.data(), count_, dt, decoupling, rho0, limits_,
             position_.data(), velocity_density_.data(), previous_.data(), flags_.data(),
-            counters_.data());
+            counters_.data(), {}, nullptr, halo_or_null());
       }
       SCREE_CUDA_CHECK_LAUNCH("verlet_kernel");
       timer_.mark("verlet");
@@ -579,6 +716,13 @@ class CudaBackend final : public Backend {
   DeviceBuffer<std::uint32_t> listed_count_;
   cuda::PhaseTimer timer_;
   cuda::CudaRigidBodies bodies_;
+  // Several ranks (rank_exchange.hpp, rank_staging.cuh).
+  RankExchange* exchange_ = nullptr;
+  double motion_limit_ = 0.0;        // m per step a particle may move
+  std::uint32_t halo_count_ = 0;     // entries of count_ that are halo copies
+  DeviceBuffer<std::uint8_t> halo_;  // 1: a copy of another rank's particle
+  DeviceBuffer<std::uint8_t> other_halo_, select_scratch_;
+  cuda::RankStaging staging_;
 };
 
 }  // namespace
@@ -590,41 +734,6 @@ int cuda_device_count() {
     return 0;
   }
   return count;
-}
-
-CudaMemoryPlan plan_cuda_memory(std::size_t particle_count, const SolverSettings& settings) {
-  CudaMemoryPlan plan;
-  plan.particle_count = particle_count;
-  plan.per_particle_bytes = per_particle_bytes(settings);
-  const std::uint32_t cell_count = settings.grid.cell_count();
-  plan.fixed_bytes = (static_cast<std::size_t>(cell_count) + 1) * sizeof(std::uint32_t) +
-                     sort_scratch_bytes(particle_count, cell_count) + sizeof(cuda::StepCounters) +
-                     sizeof(std::uint32_t) + 4096;
-  const double total = static_cast<double>(particle_count) * plan.per_particle_bytes +
-                       static_cast<double>(plan.fixed_bytes);
-  plan.total_bytes =
-      total < 1e19 ? static_cast<std::size_t>(total) : std::numeric_limits<std::size_t>::max();
-  std::size_t free_bytes = 0;
-  std::size_t total_device_bytes = 0;
-  SCREE_CUDA_CHECK(cudaMemGetInfo(&free_bytes, &total_device_bytes));
-  plan.free_bytes = free_bytes;
-  // Keep 2 % of the card (at least 256 MiB) for the driver, CUB's launches and fragmentation.
-  const std::size_t reserve =
-      std::max<std::size_t>(total_device_bytes / 50, std::size_t{256} << 20);
-  const std::size_t usable = free_bytes > reserve ? free_bytes - reserve : 0;
-  if (total > static_cast<double>(usable)) {
-    const std::size_t fit =
-        usable > plan.fixed_bytes ? (usable - plan.fixed_bytes) / plan.per_particle_bytes : 0;
-    throw CudaOutOfMemoryError(
-        "GPU out of memory: " + std::to_string(particle_count) + " particles need " +
-            gibibytes(plan.total_bytes) + " (" + std::to_string(plan.per_particle_bytes) +
-            " bytes per particle + " + gibibytes(plan.fixed_bytes) +
-            " for cells and sorting) but " + device_name() + " has " + gibibytes(free_bytes) +
-            " free of " + gibibytes(total_device_bytes) + "; at most " + std::to_string(fit) +
-            " particles fit: coarsen dp or run on the CPU backend",
-        fit);
-  }
-  return plan;
 }
 
 std::unique_ptr<Backend> make_cuda_backend(const SolverSettings& settings) {

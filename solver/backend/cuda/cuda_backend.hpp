@@ -37,7 +37,9 @@ struct CudaMemoryPlan {
   std::size_t total_bytes = 0;
   std::size_t free_bytes = 0;  // free on the device when checked
 };
-CudaMemoryPlan plan_cuda_memory(std::size_t particle_count, const SolverSettings& settings);
+// `extra_bytes_per_particle`: arrays beyond one rank's (the halo masks on several ranks).
+CudaMemoryPlan plan_cuda_memory(std::size_t particle_count, const SolverSettings& settings,
+                                std::size_t extra_bytes_per_particle = 0);
 
 std::unique_ptr<Backend> make_cuda_backend(const SolverSettings& settings);
 

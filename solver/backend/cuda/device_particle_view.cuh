@@ -25,7 +25,11 @@ struct DeviceParticleView {
   const std::uint32_t* __restrict__ kinds;
   TaitEquationOfState equation_of_state;
   const std::uint32_t* __restrict__ ids;
+  // On several ranks (rank_staging.cuh): 1 for the halo copies of other ranks' particles, which
+  // bound no dt and enter no check (null on one rank).
+  const std::uint8_t* __restrict__ halo = nullptr;
 
+  __device__ __forceinline__ bool in_halo(std::uint32_t i) const { return halo && halo[i]; }
   __device__ __forceinline__ Vector3d position(std::uint32_t i) const { return positions[i]; }
   __device__ __forceinline__ Vector3f velocity(std::uint32_t i) const {
     const float4 packed = velocity_density[i];
@@ -57,12 +61,12 @@ __device__ __forceinline__ void store_snapshot(Vector3d* positions, float4* velo
 
 // Per-step results gathered on the device and read back once per step.
 struct StepCounters {
-  float maximum_force;              // max_a |dv_a/dt| (non-negative: compared as int bits)
-  float maximum_viscous_rate;       // max_a max_b |h v_ab.r_ab/(r^2+eta^2)|
-  std::uint32_t flagged;            // particles that left the domain or the density range
-  std::uint32_t first_non_finite;   // lowest index with a NaN/Inf state (n when none)
-  float minimum_contact_time_step;  // min over body particles of the DEM bound (positive)
-  std::uint32_t contact_candidates;  // candidates gathered at the step's start (all members)
+  float maximum_force;                  // max_a |dv_a/dt| (non-negative: compared as int bits)
+  float maximum_viscous_rate;           // max_a max_b |h v_ab.r_ab/(r^2+eta^2)|
+  std::uint32_t flagged;                // particles that left the domain or the density range
+  std::uint32_t first_non_finite;       // lowest index with a NaN/Inf state (n when none)
+  float minimum_contact_time_step;      // min over body particles of the DEM bound (positive)
+  std::uint32_t contact_candidates;     // candidates gathered at the step's start (all members)
   unsigned long long contact_overflow;  // contacts beyond kContactCapacity in this step
 };
 

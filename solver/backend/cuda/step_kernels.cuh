@@ -83,6 +83,14 @@ __global__ void reorder_float4_kernel(const std::uint32_t* __restrict__ order, s
   sorted_values[j] = values[order[j]];
 }
 
+__global__ void reorder_bytes_kernel(const std::uint32_t* __restrict__ order, std::uint32_t kept,
+                                     const std::uint8_t* __restrict__ values,
+                                     std::uint8_t* __restrict__ sorted_values) {
+  const std::uint32_t j = blockIdx.x * blockDim.x + threadIdx.x;
+  if (j >= kept) return;
+  sorted_values[j] = values[order[j]];
+}
+
 // Non-negative floats order as their int bit patterns, so atomicMax on the bits is a float max.
 __device__ __forceinline__ void atomic_max_non_negative(float* address, float value) {
   atomicMax(reinterpret_cast<int*>(address), __float_as_int(value));
@@ -139,6 +147,7 @@ __global__ void __launch_bounds__(kBlockSize)
     // moves it), a wall's is zero (as OpenmpBackend::compute_rates).
     force = is_fluid(particles.kind(a)) ? norm(result.acceleration) : 0.0f;
     viscous_rate = result.maximum_viscous_rate;
+    if (particles.in_halo(a)) force = viscous_rate = 0.0f;  // the owner bounds dt with it
   }
   reduce_time_step_inputs(force, viscous_rate, counters);
 }
@@ -219,6 +228,10 @@ __global__ void __launch_bounds__(kBlockSize)
       return;
     }
   }
+  if (half_particles.in_halo(a)) {  // its owner checks (and wraps) it
+    store_snapshot(positions, velocity_density, a, end);
+    return;
+  }
   const ParticleStatus status =
       check_particle(limits, kind, end.position, end.velocity, end.density);
   store_snapshot(positions, velocity_density, a, end);
@@ -236,7 +249,8 @@ __global__ void verlet_kernel(const float4* __restrict__ rates, const std::uint3
                               float4* __restrict__ velocity_density, float4* __restrict__ previous,
                               std::uint8_t* __restrict__ flags, StepCounters* counters,
                               ShiftingModel shifting = {},
-                              const Vector3d* __restrict__ shift_velocities = nullptr) {
+                              const Vector3d* __restrict__ shift_velocities = nullptr,
+                              const std::uint8_t* __restrict__ halo = nullptr) {
   const std::uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i >= count) return;
   const ParticleSnapshot current = load_snapshot(positions, velocity_density, i);
@@ -252,6 +266,10 @@ __global__ void verlet_kernel(const float4* __restrict__ rates, const std::uint3
   }
   previous[i] =
       make_float4(current.velocity.x, current.velocity.y, current.velocity.z, current.density);
+  if (halo && halo[i]) {  // its owner checks (and wraps) it
+    store_snapshot(positions, velocity_density, i, next);
+    return;
+  }
   const ParticleStatus status =
       check_particle(limits, kind, next.position, next.velocity, next.density);
   store_snapshot(positions, velocity_density, i, next);

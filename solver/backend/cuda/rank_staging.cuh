@@ -1,0 +1,263 @@
+// Domain decomposition on the GPU (rank_exchange.hpp, docs/distributed.md): the CUDA backend's
+// side of the per-step exchange of migrants and halo, staged through pinned host memory. Before
+// each step's sort:
+//   1. mark_outgoing_kernel: every particle that leaves the device is flagged for removal (the
+//      sort drops it): last step's halo copies, the particles the checks flagged, and the owned
+//      particles outside the exchange's interior (ExchangeInterior), which are also selected;
+//   2. the selected ones are listed in index order (CUB DeviceSelect::Flagged), gathered into
+//      packed arrays and copied into pinned host memory (download_listed);
+//   3. RankExchange::exchange sorts them out on the host (MPI): those that stay, the migrants
+//      received, the new halo;
+//   4. upload() writes that set behind the particles kept on the device; the sort follows.
+// So only the particles within a halo width of a cut cross PCIe each step; every
+// kRebalanceInterval steps, when the exchange may move the cuts, every owned particle does
+// (interior.everything) and the upload replaces the device's particles.
+// The MPI library need not be CUDA-aware: it only ever sees host memory.
+#pragma once
+
+#include <cuda_runtime.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <cub/block/block_reduce.cuh>
+#include <cub/device/device_select.cuh>
+#include <vector>
+
+#include "solver/backend/cuda/cuda_check.hpp"
+#include "solver/backend/cuda/device_buffer.hpp"
+#include "solver/backend/cuda/step_kernels.cuh"
+#include "solver/backend/rank_exchange.hpp"
+#include "solver/particles/particle_state.hpp"
+
+namespace scree::cuda {
+
+// The flag that removes a particle at the next sort (any non-zero status does).
+constexpr std::uint8_t kLeavesDevice = 0xff;
+
+// Selects (selected[i] = 1, indices[i] = i) the owned, unflagged particles outside the interior
+// (all of them with `everything`) and flags every particle that leaves the device.
+__global__ void mark_outgoing_kernel(const Vector3d* __restrict__ positions,
+                                     const std::uint8_t* __restrict__ halo, std::uint32_t count,
+                                     ExchangeInterior interior, std::uint8_t* __restrict__ flags,
+                                     std::uint8_t* __restrict__ selected,
+                                     std::uint32_t* __restrict__ indices) {
+  const std::uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i >= count) return;
+  indices[i] = i;
+  const Vector3d& p = positions[i];
+  const double c = interior.axis == 0 ? p.x : (interior.axis == 1 ? p.y : p.z);
+  const bool owned = halo[i] == 0 && flags[i] == 0;
+  const bool outside = interior.everything || !(c >= interior.lower && c < interior.upper);
+  selected[i] = owned && outside ? 1 : 0;
+  if (!owned || outside) flags[i] = kLeavesDevice;
+}
+
+__global__ void gather_outgoing_kernel(
+    const std::uint32_t* __restrict__ list, std::uint32_t listed,
+    const Vector3d* __restrict__ positions, const float4* __restrict__ velocity_density,
+    const std::uint32_t* __restrict__ kinds, const std::uint32_t* __restrict__ ids,
+    Vector3d* __restrict__ listed_positions, float4* __restrict__ listed_velocity_density,
+    std::uint32_t* __restrict__ listed_kinds, std::uint32_t* __restrict__ listed_ids) {
+  const std::uint32_t k = blockIdx.x * blockDim.x + threadIdx.x;
+  if (k >= listed) return;
+  const std::uint32_t i = list[k];
+  listed_positions[k] = positions[i];
+  listed_velocity_density[k] = velocity_density[i];
+  listed_kinds[k] = kinds[i];
+  listed_ids[k] = ids[i];
+}
+
+// max |v| over the owned particles (the halo-motion check); `maximum` starts at 0.
+__global__ void maximum_owned_speed_kernel(const float4* __restrict__ velocity_density,
+                                           const std::uint8_t* __restrict__ halo,
+                                           std::uint32_t count, float* maximum) {
+  const std::uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
+  float speed = 0.0f;
+  if (i < count && halo[i] == 0) {
+    const float4 v = velocity_density[i];
+    speed = norm(Vector3f{v.x, v.y, v.z});
+    if (!(speed >= 0.0f)) speed = 0.0f;  // NaN: the checks report it
+  }
+  using BlockReduce = cub::BlockReduce<float, kBlockSize>;
+  __shared__ typename BlockReduce::TempStorage storage;
+  const float block_speed = BlockReduce(storage).Reduce(speed, MaximumOperation());
+  if (threadIdx.x == 0) atomic_max_non_negative(maximum, block_speed);
+}
+
+// Page-locked host memory (cudaHostAlloc), grown on demand, never shrunk.
+template <class T>
+class PinnedBuffer {
+ public:
+  PinnedBuffer() = default;
+  ~PinnedBuffer() { release(); }
+  PinnedBuffer(const PinnedBuffer&) = delete;
+  PinnedBuffer& operator=(const PinnedBuffer&) = delete;
+
+  T* reserve(std::size_t count) {
+    if (count > capacity_) {
+      release();
+      void* pointer = nullptr;
+      SCREE_CUDA_CHECK(cudaHostAlloc(&pointer, count * sizeof(T), cudaHostAllocDefault));
+      data_ = static_cast<T*>(pointer);
+      capacity_ = count;
+    }
+    return data_;
+  }
+
+ private:
+  void release() noexcept {
+    if (data_) cudaFreeHost(data_);
+    data_ = nullptr;
+    capacity_ = 0;
+  }
+  T* data_ = nullptr;
+  std::size_t capacity_ = 0;
+};
+
+// The device arrays an exchange reads and writes (the backend's, `capacity` entries each).
+struct StagedArrays {
+  Vector3d* positions;
+  float4* velocity_density;
+  std::uint32_t* kinds;
+  std::uint32_t* ids;
+  float4* previous;  // Verlet's (v, rho)^{n-1}; null for the symplectic scheme
+  std::uint8_t* flags;
+  std::uint8_t* halo;
+};
+
+// Scratch the exchange may use (free between the last step and the sort): packed targets for
+// the gathers, two index arrays and a byte per particle.
+struct StagingScratch {
+  Vector3d* positions;
+  float4* velocity_density;
+  std::uint32_t* kinds;
+  std::uint32_t* ids;
+  std::uint32_t* indices;
+  std::uint32_t* list;
+  std::uint8_t* selected;
+  std::uint32_t* listed_count;
+};
+
+class RankStaging {
+ public:
+  // CUB's scratch for listing up to `capacity` particles.
+  std::size_t select_scratch_bytes(std::size_t capacity) const {
+    std::size_t bytes = 0;
+    SCREE_CUDA_CHECK(cub::DeviceSelect::Flagged(
+        nullptr, bytes, static_cast<const std::uint32_t*>(nullptr),
+        static_cast<const std::uint8_t*>(nullptr), static_cast<std::uint32_t*>(nullptr),
+        static_cast<std::uint32_t*>(nullptr), static_cast<int>(capacity)));
+    return bytes;
+  }
+
+  // Steps 1 and 2: the particles leaving the device into `outgoing` (index order).
+  void download_listed(const StagedArrays& arrays, std::uint32_t count,
+                       const ExchangeInterior& interior, const StagingScratch& scratch,
+                       void* select_scratch, std::size_t select_scratch_bytes,
+                       ParticleState& outgoing) {
+    const bool verlet = arrays.previous != nullptr;
+    outgoing.resize(0, verlet);
+    if (count == 0) return;
+    mark_outgoing_kernel<<<block_count(count), kBlockSize>>>(arrays.positions, arrays.halo, count,
+                                                             interior, arrays.flags,
+                                                             scratch.selected, scratch.indices);
+    SCREE_CUDA_CHECK_LAUNCH("mark_outgoing_kernel");
+    SCREE_CUDA_CHECK(cub::DeviceSelect::Flagged(select_scratch, select_scratch_bytes,
+                                                scratch.indices, scratch.selected, scratch.list,
+                                                scratch.listed_count, static_cast<int>(count)));
+    std::uint32_t listed = 0;
+    SCREE_CUDA_CHECK(
+        cudaMemcpy(&listed, scratch.listed_count, sizeof(listed), cudaMemcpyDeviceToHost));
+    outgoing.resize(listed, verlet);
+    if (listed == 0) return;
+    gather_outgoing_kernel<<<block_count(listed), kBlockSize>>>(
+        scratch.list, listed, arrays.positions, arrays.velocity_density, arrays.kinds, arrays.ids,
+        scratch.positions, scratch.velocity_density, scratch.kinds, scratch.ids);
+    SCREE_CUDA_CHECK_LAUNCH("gather_outgoing_kernel");
+    float4* packed = packed_.reserve(listed);
+    copy_to_host(outgoing.position.data(), scratch.positions, listed);
+    copy_to_host(outgoing.kind.data(), scratch.kinds, listed);
+    copy_to_host(outgoing.id.data(), scratch.ids, listed);
+    download_packed(packed, scratch.velocity_density, listed);
+    unpack(packed, listed, outgoing.velocity, outgoing.density);
+    if (verlet) {
+      reorder_float4_kernel<<<block_count(listed), kBlockSize>>>(
+          scratch.list, listed, arrays.previous, scratch.velocity_density);
+      SCREE_CUDA_CHECK_LAUNCH("reorder_float4_kernel");
+      download_packed(packed, scratch.velocity_density, listed);
+      unpack(packed, listed, outgoing.previous_velocity, outgoing.previous_density);
+    }
+  }
+
+  // Step 4: `incoming` (halo[k] = 1 for the halo copies) into entries [offset, offset + size).
+  void upload(const ParticleState& incoming, const std::vector<std::uint8_t>& halo,
+              std::uint32_t offset, const StagedArrays& arrays) {
+    const std::size_t count = incoming.size();
+    if (count == 0) return;
+    copy_to_device(arrays.positions + offset, incoming.position.data(), count);
+    copy_to_device(arrays.kinds + offset, incoming.kind.data(), count);
+    copy_to_device(arrays.ids + offset, incoming.id.data(), count);
+    upload_packed(arrays.velocity_density + offset, pack(incoming.velocity, incoming.density),
+                  count);
+    if (arrays.previous) {
+      upload_packed(arrays.previous + offset,
+                    pack(incoming.previous_velocity, incoming.previous_density), count);
+    }
+    copy_to_device(arrays.halo + offset, halo.data(), count);
+    SCREE_CUDA_CHECK(cudaMemset(arrays.flags + offset, 0, count));
+  }
+
+  // max |v| over the owned particles, from the device.
+  double maximum_owned_speed(const float4* velocity_density, const std::uint8_t* halo,
+                             std::uint32_t count) {
+    if (count == 0) return 0.0;
+    if (maximum_.size() == 0) maximum_.allocate(1, nullptr);
+    SCREE_CUDA_CHECK(cudaMemset(maximum_.data(), 0, sizeof(float)));
+    maximum_owned_speed_kernel<<<block_count(count), kBlockSize>>>(velocity_density, halo, count,
+                                                                   maximum_.data());
+    SCREE_CUDA_CHECK_LAUNCH("maximum_owned_speed_kernel");
+    float speed = 0.0f;
+    SCREE_CUDA_CHECK(cudaMemcpy(&speed, maximum_.data(), sizeof(speed), cudaMemcpyDeviceToHost));
+    return speed;
+  }
+
+ private:
+  // Device -> pinned -> pageable: the DMA runs at full speed from page-locked memory.
+  template <class T>
+  void copy_to_host(T* host, const T* device, std::size_t count) {
+    auto* pinned = static_cast<T*>(static_cast<void*>(bytes_.reserve(count * sizeof(T))));
+    SCREE_CUDA_CHECK(cudaMemcpy(pinned, device, count * sizeof(T), cudaMemcpyDeviceToHost));
+    std::copy(pinned, pinned + count, host);
+  }
+  template <class T>
+  void copy_to_device(T* device, const T* host, std::size_t count) {
+    auto* pinned = static_cast<T*>(static_cast<void*>(bytes_.reserve(count * sizeof(T))));
+    std::copy(host, host + count, pinned);
+    SCREE_CUDA_CHECK(cudaMemcpy(device, pinned, count * sizeof(T), cudaMemcpyHostToDevice));
+  }
+  static void download_packed(float4* pinned, const float4* device, std::size_t count) {
+    SCREE_CUDA_CHECK(cudaMemcpy(pinned, device, count * sizeof(float4), cudaMemcpyDeviceToHost));
+  }
+  static void upload_packed(float4* device, const float4* pinned, std::size_t count) {
+    SCREE_CUDA_CHECK(cudaMemcpy(device, pinned, count * sizeof(float4), cudaMemcpyHostToDevice));
+  }
+  static void unpack(const float4* packed, std::size_t count, std::vector<Vector3f>& velocity,
+                     std::vector<float>& density) {
+    for (std::size_t k = 0; k < count; ++k) {
+      velocity[k] = {packed[k].x, packed[k].y, packed[k].z};
+      density[k] = packed[k].w;
+    }
+  }
+  const float4* pack(const std::vector<Vector3f>& velocity, const std::vector<float>& density) {
+    float4* packed = packed_.reserve(velocity.size());
+    for (std::size_t k = 0; k < velocity.size(); ++k)
+      packed[k] = make_float4(velocity[k].x, velocity[k].y, velocity[k].z, density[k]);
+    return packed;
+  }
+
+  PinnedBuffer<unsigned char> bytes_;  // the staging area of every copy
+  PinnedBuffer<float4> packed_;        // velocity and density packed as on the device
+  DeviceBuffer<float> maximum_;
+};
+
+}  // namespace scree::cuda

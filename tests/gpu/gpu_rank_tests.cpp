@@ -1,0 +1,149 @@
+// The CUDA backend on several ranks (rank_staging.cuh): the 3D dam break on one GPU rank and,
+// through an MPI launcher, on two and three GPU ranks (sharing the GPUs there are) gives the
+// same particles, mass and momentum, and the same positions to round-off; a restart from 2-rank
+// frames on 3 ranks continues alike.
+// Needs a GPU, an MPI launcher ($SCREE_MPIEXEC, else mpiexec on the PATH) and a scree-solver
+// built with MPI ($SCREE_GPU_RANK_SOLVER, else this build's); the case comes from
+// $SCREE_GPU_CASES/dambreak3d (bench/gpu/run.sh makes it at dp 0.02).
+#include <catch2/catch.hpp>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+
+#include "gpu_test_support.hpp"
+#include "solver/app/state_frames.hpp"
+#include "solver/io/case_directory.hpp"
+#include "solver/io/frame.hpp"
+#include "solver/physics/particle_kind.hpp"
+
+namespace fs = std::filesystem;
+using scree::gpu_testing::skip_without_gpu;
+
+namespace {
+
+std::string environment(const char* name, const std::string& fallback) {
+  const char* value = std::getenv(name);
+  return value && *value ? value : fallback;
+}
+
+std::string launcher() {
+  const std::string named = environment("SCREE_MPIEXEC", "");
+  if (!named.empty()) return named;
+  return std::system("command -v mpiexec > /dev/null 2>&1") == 0 ? "mpiexec" : "";
+}
+
+// True (after a "skipped" line) when this machine cannot run GPU ranks.
+bool skip_without_ranks(const std::string& test_name) {
+  if (skip_without_gpu(test_name)) return true;
+  if (launcher().empty()) {
+    std::cout << test_name << ": skipped: no MPI launcher (set SCREE_MPIEXEC)" << std::endl;
+    return true;
+  }
+  return false;
+}
+
+const fs::path& work_folder() {
+  static const fs::path folder = [] {
+    const fs::path path = fs::temp_directory_path() / "scree_gpu_rank_tests";
+    fs::remove_all(path);
+    fs::create_directories(path);
+    return path;
+  }();
+  return folder;
+}
+
+fs::path case_folder() {
+  const std::string cases = environment("SCREE_GPU_CASES", "");
+  if (cases.empty()) FAIL("set SCREE_GPU_CASES to a folder holding dambreak3d (bench/gpu/run.sh)");
+  return fs::path(cases) / "dambreak3d";
+}
+
+int run(int ranks, const fs::path& output, const std::string& extra,
+        const fs::path& case_directory) {
+  std::string command;
+  if (ranks > 1) {
+    command = "env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " + launcher() +
+              " --oversubscribe -np " + std::to_string(ranks) + " ";
+  }
+  command += environment("SCREE_GPU_RANK_SOLVER", SCREE_SOLVER_EXECUTABLE) + " " +
+             case_directory.string() + " " + output.string() + " --backend gpu --quiet " + extra +
+             " 2> " + output.string() + ".log";
+  INFO(command);
+  return std::system(command.c_str());
+}
+
+std::string log_of(const fs::path& output) {
+  std::ifstream file(output.string() + ".log");
+  return std::string((std::istreambuf_iterator<char>(file)), {});
+}
+
+scree::ParticleState last_frame(const fs::path& output, std::uint64_t& step) {
+  fs::path last;
+  for (const auto& entry : fs::directory_iterator(output / "frames"))
+    if (entry.path().filename().string() > last.filename().string()) last = entry.path();
+  const scree::io::Frame frame = scree::io::read_frame(last.string());
+  step = frame.step;
+  return scree::state_from_frame(frame);
+}
+
+void check_same_run(const scree::ParticleState& one, const scree::ParticleState& many, double dp) {
+  const auto difference = scree::gpu_testing::compare_states(one, many);
+  UNSCOPED_INFO("largest position difference " << difference.maximum_position << " m, density "
+                                               << difference.maximum_density);
+  CHECK(difference.missing == 0);
+  CHECK(many.size() == one.size());
+  // Summation order differs with the particle order in each cell: as the CPU/GPU parity bound.
+  CHECK(difference.maximum_position < 1e-3 * dp);
+  CHECK(difference.maximum_density < 1e-4);
+  double momentum_one[3] = {0, 0, 0}, momentum_many[3] = {0, 0, 0};
+  std::size_t fluid_one = 0, fluid_many = 0;
+  for (std::size_t i = 0; i < one.size(); ++i) {
+    if (!scree::is_fluid(one.kind[i])) continue;
+    ++fluid_one;
+    momentum_one[0] += one.velocity[i].x, momentum_one[1] += one.velocity[i].y;
+    momentum_one[2] += one.velocity[i].z;
+  }
+  for (std::size_t i = 0; i < many.size(); ++i) {
+    if (!scree::is_fluid(many.kind[i])) continue;
+    ++fluid_many;
+    momentum_many[0] += many.velocity[i].x, momentum_many[1] += many.velocity[i].y;
+    momentum_many[2] += many.velocity[i].z;
+  }
+  CHECK(fluid_many == fluid_one);
+  for (int axis = 0; axis < 3; ++axis)
+    CHECK(momentum_many[axis] == Approx(momentum_one[axis]).margin(1e-3));
+}
+
+}  // namespace
+
+TEST_CASE("GPU ranks: a 3D dam break on 2 and 3 ranks gives one rank's result", "[gpu][ranks]") {
+  if (skip_without_ranks("GPU ranks")) return;
+  const fs::path case_directory = case_folder();
+  const double dp = scree::io::read_case_directory(case_directory.string()).parameters.dp;
+  // 100 steps: five rebalancing exchanges (every particle through the host), the rest with only
+  // the particles near the cuts.
+  const std::string steps = "--max-steps 100";
+  REQUIRE(run(1, work_folder() / "ranks1", steps, case_directory) == 0);
+  std::uint64_t step_one = 0;
+  const scree::ParticleState one = last_frame(work_folder() / "ranks1", step_one);
+  for (int ranks : {2, 3}) {
+    INFO(ranks << " ranks");
+    const fs::path output = work_folder() / ("ranks" + std::to_string(ranks));
+    REQUIRE(run(ranks, output, steps, case_directory) == 0);
+    UNSCOPED_INFO(log_of(output));
+    std::uint64_t step = 0;
+    const scree::ParticleState many = last_frame(output, step);
+    CHECK(step == step_one);
+    check_same_run(one, many, dp);
+  }
+  // Restart on another rank count: 50 steps on 2 ranks, the next 50 on 3.
+  const fs::path restarted = work_folder() / "ranks2then3";
+  REQUIRE(run(2, restarted, "--max-steps 50", case_directory) == 0);
+  REQUIRE(run(3, restarted, "--restart --max-steps 50", case_directory) == 0);
+  std::uint64_t step = 0;
+  const scree::ParticleState continued = last_frame(restarted, step);
+  CHECK(step == step_one);
+  check_same_run(one, continued, dp);
+}
