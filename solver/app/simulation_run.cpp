@@ -25,6 +25,7 @@
 #include "solver/distributed/process_ranks.hpp"
 #include "solver/io/atomic_file.hpp"
 #include "solver/io/case_directory.hpp"
+#include "solver/io/frame_parts.hpp"
 #include "solver/physics/dem/contact_candidates.hpp"
 #include "solver/physics/particle_kind.hpp"
 
@@ -291,33 +292,62 @@ RunResult run_simulation(const RunOptions& options, std::ostream& main_log) {
     backend->store_bodies(body_system);
     bodies::add_body_fields(body_system, frame);
   };
-  // Collective on several ranks (add_bodies gathers the springs); rank 0 writes.
+  // On several ranks a frame is written in parts (solver/io/frame_parts.hpp): every rank its own
+  // particles, then rank 0 the manifest with the bodies. The write id (this run's start on rank
+  // 0, and the frame index) keeps parts of another write of the same frame from being merged.
+  double run_id = static_cast<double>(std::chrono::system_clock::now().time_since_epoch().count() %
+                                      (std::int64_t{1} << 52));
+  if (exchange) exchange->maximum(&run_id, 1);
+  // Collective on several ranks (add_bodies gathers the springs).
   auto write_frame_now = [&](const ParticleState& current) {
     io::Frame frame = frame_from_state(current, settings);
     put_counters(frame, counters);
     add_bodies(frame);
+    const std::string path = (frames_folder / io::frame_file_name(counters.frame_index)).string();
+    if (exchange) {
+      const std::string write_id = std::to_string(static_cast<std::uint64_t>(run_id)) + "-" +
+                                   std::to_string(counters.frame_index);
+      io::write_frame_part(path, exchange->rank(), write_id, frame);
+      // Every part is on disk once the counts are summed.
+      std::vector<double> counts(static_cast<std::size_t>(exchange->rank_count()), 0.0);
+      counts[static_cast<std::size_t>(exchange->rank())] = static_cast<double>(current.size());
+      exchange->sum(counts.data(), counts.size());
+      if (writer) {
+        io::write_frame_manifest(path, write_id,
+                                 std::vector<std::uint64_t>(counts.begin(), counts.end()), frame);
+      }
+    } else {
+      io::write_frame(path, frame);
+    }
     if (!writer) return;
-    io::write_frame((frames_folder / io::frame_file_name(counters.frame_index)).string(), frame);
     if (with_bodies) pose_log.append(counters.time, body_system);
     lost_log.flush();
     ++summary.frames_written;  // rank 0's count
   };
-  if (exchange) backend->store(state);  // every rank's part, on rank 0
+  // The particles of a frame: this rank's on several ranks.
+  ParticleState part;
+  auto write_current_frame = [&] {
+    backend->store_part(part);
+    write_frame_now(part);
+  };
   {
     // Before the first frame and step: stop now if the frames would not fit on the disk.
-    io::Frame sample = frame_from_state(state, settings);
+    backend->store_part(part);
+    io::Frame sample = frame_from_state(part, settings);
     put_counters(sample, counters);
     add_bodies(sample);
+    double frame_bytes = static_cast<double>(encoded_frame_bytes(sample));
+    if (exchange) exchange->sum(&frame_bytes, 1);  // the parts (the tables count once per part)
     std::uint64_t frames =
         frames_to_write(counters.time, parameters.time_max, parameters.time_out, !options.restart);
     // --max-steps N writes at most a frame per step, the final and the initial one.
     if (options.max_steps > 0) frames = std::min<std::uint64_t>(frames, options.max_steps + 2);
     if (writer) {
-      require_disk_space(output.string(), encoded_frame_bytes(sample), frames,
+      require_disk_space(output.string(), static_cast<std::uint64_t>(frame_bytes), frames,
                          available_disk_bytes(output.string()));
     }
   }
-  if (!options.restart) write_frame_now(state);
+  if (!options.restart) write_frame_now(part);
 
   RunResult result;
   result.status = "finished";
@@ -412,8 +442,7 @@ RunResult run_simulation(const RunOptions& options, std::ostream& main_log) {
 
     if (counters.time >= static_cast<double>(counters.frame_index + 1) * time_out * (1.0 - 1e-9)) {
       ++counters.frame_index;
-      backend->store(state);
-      write_frame_now(state);
+      write_current_frame();
       last_state_written = true;
     }
 
@@ -440,8 +469,7 @@ RunResult run_simulation(const RunOptions& options, std::ostream& main_log) {
   if (result.status != "unstable" && !last_state_written) {
     // The end state (TimeMax, --max-steps or a signal): one more frame so nothing is lost.
     ++counters.frame_index;
-    backend->store(state);
-    write_frame_now(state);
+    write_current_frame();
   }
   if (writer) lost_log.flush();
 

@@ -42,6 +42,9 @@ class Backend {
   virtual void store_bodies(bodies::BodySystem& system) const = 0;
   // The current particles, in the backend's memory order (restart reproduces it exactly).
   virtual void store(ParticleState& state) const = 0;
+  // On several ranks this rank's particles alone, where store() gathers every rank's on rank 0
+  // (collective); on one rank the same as store().
+  virtual void store_part(ParticleState& state) const { store(state); }
   virtual std::size_t particle_count() const = 0;
   // One time step from `time`; `step_index` selects Verlet's decoupling steps.
   virtual StepReport step(double time, std::uint64_t step_index) = 0;

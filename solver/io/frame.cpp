@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "solver/io/atomic_file.hpp"
+#include "solver/io/frame_parts.hpp"
 
 namespace scree::io {
 
@@ -303,7 +304,10 @@ Frame read_frame(const std::string& path) {
   if (size > 0 && !stream.read(reinterpret_cast<char*>(bytes.data()), size)) {
     throw FrameError("cannot read frame file '" + path + "'");
   }
-  return decode_frame(bytes, path);
+  Frame frame = decode_frame(bytes, path);
+  // A frame written in parts by several ranks (frame_parts.hpp): the parts, merged.
+  if (is_frame_manifest(frame)) return merge_frame_parts(frame, path);
+  return frame;
 }
 
 std::string frame_file_name(std::uint64_t frame_index) {

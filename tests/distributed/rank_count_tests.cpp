@@ -16,6 +16,7 @@
 
 #include "solver/app/state_frames.hpp"
 #include "solver/io/frame.hpp"
+#include "solver/io/frame_parts.hpp"
 #include "solver/physics/particle_kind.hpp"
 
 namespace fs = std::filesystem;
@@ -75,8 +76,10 @@ struct RunResult {
 RunResult read_run(const fs::path& output) {
   RunResult result;
   fs::path last;
-  for (const auto& entry : fs::directory_iterator(output / "frames"))
+  for (const auto& entry : fs::directory_iterator(output / "frames")) {
+    if (entry.path().extension() != ".bin") continue;  // not the folders of frame parts
     if (entry.path().filename().string() > last.filename().string()) last = entry.path();
+  }
   const scree::io::Frame frame = scree::io::read_frame(last.string());
   result.state = scree::state_from_frame(frame);
   result.time = frame.time;
@@ -100,6 +103,13 @@ RunResult read_run(const fs::path& output) {
   std::ifstream json(output / "run.json");
   result.run_json.assign(std::istreambuf_iterator<char>(json), {});
   return result;
+}
+
+// The particle count in a frame file's own header (a manifest's is 0), without merging parts.
+std::uint64_t raw_particle_count(const fs::path& path) {
+  std::ifstream file(path, std::ios::binary);
+  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(file)), {});
+  return scree::io::decode_frame(bytes, path.string()).particle_count;
 }
 
 struct Totals {
@@ -167,6 +177,12 @@ TEST_CASE("a dam break with bodies gives one rank's result on 2 and 3 ranks", "[
     UNSCOPED_INFO("body particles that changed rank: " << body_migrants);
     if (ranks == 3) CHECK(body_migrants > 0);
     CHECK(many.run_json.find("\"ranks\": " + std::to_string(ranks)) != std::string::npos);
+    // Each rank wrote its part of every frame; the manifest holds no particles of its own.
+    const fs::path first_frame = output / "frames" / scree::io::frame_file_name(0);
+    for (int part = 0; part < ranks; ++part)
+      CHECK(fs::exists(scree::io::frame_part_path(first_frame.string(), part)));
+    CHECK_FALSE(fs::exists(scree::io::frame_part_path(first_frame.string(), ranks)));
+    CHECK(raw_particle_count(first_frame) == 0);
     CHECK(many.step == one.step);
     // Every particle once (the ids are unique in a map of the same size).
     REQUIRE(many.index_of_id.size() == many.state.size());
@@ -193,6 +209,16 @@ TEST_CASE("a dam break with bodies gives one rank's result on 2 and 3 ranks", "[
   CHECK(continued.step == one.step);
   REQUIRE(continued.state.size() == one.state.size());
   CHECK(continued.run_json.find("\"restarted_from_frame\": -1") == std::string::npos);
+  // The frames of the 3-rank continuation are in 3 parts, those of the first half in 2.
+  std::size_t three_part_frames = 0;
+  for (const auto& entry : fs::directory_iterator(restarted / "frames")) {
+    if (entry.path().extension() != ".parts") continue;
+    std::size_t parts = 0;
+    for ([[maybe_unused]] const auto& part : fs::directory_iterator(entry.path())) ++parts;
+    CHECK((parts == 2 || parts == 3));
+    three_part_frames += parts == 3 ? 1 : 0;
+  }
+  CHECK(three_part_frames > 0);
   CHECK(largest_position_difference(one, continued) < 2e-6);
   REQUIRE(continued.poses.size() == 3);
   for (std::size_t b = 0; b < 3; ++b) {

@@ -81,8 +81,10 @@ std::string log_of(const fs::path& output) {
 
 scree::ParticleState last_frame(const fs::path& output, std::uint64_t& step) {
   fs::path last;
-  for (const auto& entry : fs::directory_iterator(output / "frames"))
+  for (const auto& entry : fs::directory_iterator(output / "frames")) {
+    if (entry.path().extension() != ".bin") continue;  // not the folders of frame parts
     if (entry.path().filename().string() > last.filename().string()) last = entry.path();
+  }
   const scree::io::Frame frame = scree::io::read_frame(last.string());
   step = frame.step;
   return scree::state_from_frame(frame);

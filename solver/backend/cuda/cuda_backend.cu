@@ -146,12 +146,14 @@ class CudaBackend final : public Backend {
   void store_bodies(bodies::BodySystem& system) const override { bodies_.store(system); }
 
   void store(ParticleState& state) const override {
+    store_part(state);
+    if (exchange_) exchange_->gather_particles(state);
+  }
+
+  void store_part(ParticleState& state) const override {
     const std::size_t count = count_;
     state.resize(count, verlet());
-    if (count == 0) {
-      if (exchange_) exchange_->gather_particles(state);
-      return;
-    }
+    if (count == 0) return;
     std::vector<float4> packed(count);
     download(state.position.data(), position_.data(), count);
     download(packed.data(), velocity_density_.data(), count);
@@ -172,13 +174,12 @@ class CudaBackend final : public Backend {
     // as the OpenMP backend stores them.
     std::vector<std::uint8_t> flags(count);
     download(flags.data(), flags_.data(), count);
-    if (exchange_) {  // and without the halo; every rank's particles on rank 0
+    if (exchange_) {  // and without the halo
       std::vector<std::uint8_t> halo(count);
       download(halo.data(), halo_.data(), count);
       for (std::size_t i = 0; i < count; ++i) flags[i] |= halo[i];
     }
     state = without_flagged(state, flags);
-    if (exchange_) exchange_->gather_particles(state);
   }
 
   // The particles this rank advances for the run (its halo aside).

@@ -117,6 +117,10 @@ class OpenmpBackend final : public Backend {
   // Without the particles flagged by the last step's checks (they leave at the next sort); on
   // several ranks without the halo, every rank's particles on rank 0.
   void store(ParticleState& state) const override {
+    store_part(state);
+    if (exchange_) exchange_->gather_particles(state);
+  }
+  void store_part(ParticleState& state) const override {
     if (!exchange_) {
       state = without_flagged(state_, drop_);
       return;
@@ -124,7 +128,6 @@ class OpenmpBackend final : public Backend {
     std::vector<std::uint8_t> left_out(state_.size());
     for (std::size_t i = 0; i < state_.size(); ++i) left_out[i] = drop_[i] | halo_[i];
     state = without_flagged(state_, left_out);
-    exchange_->gather_particles(state);
   }
   // The particles this rank advances for the run (its halo aside).
   std::size_t particle_count() const override {
