@@ -14,6 +14,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -92,6 +93,16 @@ class RankExchange {
 inline double halo_width(double support, double contact_reach) {
   const double reach = support > contact_reach ? support : contact_reach;
   return 2.25 * reach;
+}
+
+// Stops the run when the fastest particle of all ranks (`fastest` m/s) would move more than
+// `limit` m in a step of `dt` s: the halo would no longer hold its neighbours.
+inline void require_motion_within_halo(double fastest, double dt, double limit) {
+  if (fastest * dt <= limit) return;
+  throw std::runtime_error("a particle moves " + std::to_string(fastest * dt) +
+                           " m in one step at " + std::to_string(fastest) + " m/s, more than the " +
+                           std::to_string(limit) +
+                           " m the halo between ranks allows; lower CFLnumber or run on one rank");
 }
 
 }  // namespace scree

@@ -326,23 +326,26 @@ class CudaBackend final : public Backend {
     capacity_ = capacity;
   }
 
+  cuda::StagedArrays staged_arrays() {
+    return {position_.data(),
+            velocity_density_.data(),
+            kind_.data(),
+            id_.data(),
+            verlet() ? previous_.data() : nullptr,
+            flags_.data(),
+            halo_.data()};
+  }
+
   // Before the sort on several ranks (rank_staging.cuh): the particles outside the exchange's
   // interior to the host, the exchange, its result behind the particles that stay.
   void exchange_with_ranks() {
     const ExchangeInterior interior = exchange_->interior();
-    const cuda::StagedArrays arrays{position_.data(),
-                                    velocity_density_.data(),
-                                    kind_.data(),
-                                    id_.data(),
-                                    verlet() ? previous_.data() : nullptr,
-                                    flags_.data(),
-                                    halo_.data()};
     const cuda::StagingScratch scratch{other_position_.data(), other_velocity_density_.data(),
                                        scratch_[1].data(),     scratch_[3].data(),
                                        scratch_[2].data(),     scratch_[0].data(),
                                        other_halo_.data(),     listed_count_.data()};
     ParticleState moving;
-    staging_.download_listed(arrays, count_, interior, scratch, select_scratch_.data(),
+    staging_.download_listed(staged_arrays(), count_, interior, scratch, select_scratch_.data(),
                              select_scratch_.size(), moving);
     timer_.mark("exchange-download");
     std::vector<std::uint8_t> halo(moving.size(), 0), drop(moving.size(), 0);
@@ -352,14 +355,7 @@ class CudaBackend final : public Backend {
     const std::uint32_t offset = interior.everything ? 0 : count_;
     if (interior.everything) count_ = 0;
     reserve(std::size_t{offset} + moving.size());
-    const cuda::StagedArrays grown{position_.data(),
-                                   velocity_density_.data(),
-                                   kind_.data(),
-                                   id_.data(),
-                                   verlet() ? previous_.data() : nullptr,
-                                   flags_.data(),
-                                   halo_.data()};
-    staging_.upload(moving, halo, offset, grown);
+    staging_.upload(moving, halo, offset, staged_arrays());  // (the arrays may have grown)
     count_ = offset + static_cast<std::uint32_t>(moving.size());
     halo_count_ = static_cast<std::uint32_t>(std::count(halo.begin(), halo.end(), 1));
     timer_.mark("exchange-upload");
@@ -378,12 +374,7 @@ class CudaBackend final : public Backend {
     if (!exchange_) return;
     double fastest = staging_.maximum_owned_speed(velocity_density_.data(), halo_.data(), count_);
     exchange_->maximum(&fastest, 1);
-    if (fastest * dt > motion_limit_) {
-      throw std::runtime_error(
-          "a particle moves " + std::to_string(fastest * dt) + " m in one step at " +
-          std::to_string(fastest) + " m/s, more than the " + std::to_string(motion_limit_) +
-          " m the halo between ranks allows; lower CFLnumber or run on one rank");
-    }
+    require_motion_within_halo(fastest, dt, motion_limit_);
   }
 
   void sort_by_cell() {

@@ -349,12 +349,7 @@ class OpenmpBackend final : public Backend {
       if (halo_[i] == 0) fastest = std::max(fastest, static_cast<double>(norm(state_.velocity[i])));
     }
     exchange_->maximum(&fastest, 1);
-    if (fastest * dt > motion_limit_) {
-      throw std::runtime_error(
-          "a particle moves " + std::to_string(fastest * dt) + " m in one step at " +
-          std::to_string(fastest) + " m/s, more than the " + std::to_string(motion_limit_) +
-          " m the halo between ranks allows; lower CFLnumber or run on one rank");
-    }
+    require_motion_within_halo(fastest, dt, motion_limit_);
   }
 
   void step_symplectic(const FluidModel& model, double time, StepReport& report) {
