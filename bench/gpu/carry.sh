@@ -37,6 +37,10 @@ if [ -n "$baseline" ]; then
   strip -o "$carry/baseline/scree-solver" "$baseline"
   xz -T"$(nproc)" -9 "$carry/baseline/scree-solver"
 fi
+# The CUDA binaries shrink about 5x: packed here, unpacked by unpack_carry.sh (run.sh, suite.sh).
+for binary in "${binaries[@]}"; do
+  [ "$(stat -c %s "$carry/$binary")" -gt 4000000 ] && xz -T"$(nproc)" -6 "$carry/$binary"
+done
 bytes=$(du -sb "$carry" | cut -f1)
 echo "$carry: $bytes bytes ($(( bytes * 100 / (64 * 1024 * 1024) )) % of the 64 MiB carry limit)"
 [ "$bytes" -lt $((64 * 1024 * 1024)) ] || { echo "too large to carry: leave something out"; exit 1; }

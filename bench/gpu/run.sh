@@ -18,6 +18,7 @@
 set -uo pipefail
 cd "$(dirname "$0")/../.."
 build=${1:-build-gpu}
+bash bench/gpu/unpack_carry.sh "$build"
 out=${OUT:-$PWD/out/gpu-bench}
 mkdir -p "$out"
 tools="$build/tools"

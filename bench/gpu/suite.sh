@@ -12,6 +12,7 @@
 set -uo pipefail
 cd "$(dirname "$0")/../.."
 build=${1:-build-gpu}
+bash bench/gpu/unpack_carry.sh "$build"
 out=${OUT:-$PWD/out/gpu-suite}
 mkdir -p "$out"
 export LD_LIBRARY_PATH="$PWD/$build/tools/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
