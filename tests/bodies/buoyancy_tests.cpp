@@ -1,7 +1,8 @@
 // Floating and resting bodies in still water (issue: a cube of density 500 settles at a draft of
 // half its side within 3 %; a cube of density 2000 rests on the floor without jitter growing).
-// A slab of water periodic in y (the cube spans the period: a prism, the same hydrostatics with
-// a tenth of the particles), walls of two layers, Wendland kernel, hdp 1.5.
+// A slab of water periodic in y (the floating cube spans the period: a prism, the same
+// hydrostatics with a tenth of the particles; the dense one leaves a layer of water on each y
+// side), walls of two layers, Wendland kernel, hdp 1.5.
 // Measured (2026-12-13, side = 8 dp): mean draft 0.468 of the side over t in [1.5, 2] s, 6.4 %
 // above the water line asked for: DBC keeps the fluid a fraction of dp off the body's particles
 // (the wall gap of hydrostatic2d), which adds that much depth of pressure under the body. The
@@ -31,8 +32,10 @@ struct WetScene {
   double side = kSide * kDp;
 };
 
-// The cube's lower face `bottom` (m), density `density`; water around it from z = dp up.
-WetScene cube_in_tank(double density, double bottom, const std::string& material) {
+// The cube's lower face `bottom` (m), density `density`; water around it from z = dp up. With
+// `y_gap` > 0 the cube leaves that many particle layers of water on each y side instead of
+// spanning the period.
+WetScene cube_in_tank(double density, double bottom, const std::string& material, int y_gap = 0) {
   const double length = kLength * kDp;
   DemSceneBuilder scene(kDp, {-3 * kDp, -0.5 * kDp, -3 * kDp},
                         {length + 3 * kDp, (kWidth - 0.5) * kDp, 0.5});
@@ -54,12 +57,14 @@ WetScene cube_in_tank(double density, double bottom, const std::string& material
   scene.add_wall({{-kDp, 0.0, kDp}, {0.0, y_max, 0.35}});           // x walls
   scene.add_wall({{length, 0.0, kDp}, {length + kDp, y_max, 0.35}});
   const double x0 = 0.5 * (length - (kSide - 1) * kDp);
-  const LatticeBox cube{{x0, 0.0, bottom + 0.5 * kDp},
-                        {x0 + (kSide - 1) * kDp, y_max, bottom + (kSide - 0.5) * kDp}};
+  const double gap = y_gap * kDp;
+  const LatticeBox cube{{x0, gap, bottom + 0.5 * kDp},
+                        {x0 + (kSide - 1) * kDp, y_max - gap, bottom + (kSide - 0.5) * kDp}};
   scene.add_body(cube, material, density);
   scene.add_fluid({{kDp, 0.0, kDp}, {length - kDp, y_max, kDepth * kDp}}, kSurface,
                   [&](const Vector3d& point) {
                     return point.x > cube.min.x - 0.6 * kDp && point.x < cube.max.x + 0.6 * kDp &&
+                           point.y > cube.min.y - 0.6 * kDp && point.y < cube.max.y + 0.6 * kDp &&
                            point.z > cube.min.z - 0.6 * kDp && point.z < cube.max.z + 0.6 * kDp;
                   });
   WetScene wet;
@@ -102,7 +107,13 @@ TEST_CASE("a cube of density 500 floats at a draft of half its side",
 TEST_CASE("a cube of density 2000 sinks and rests on the floor without growing jitter",
           "[bodies][buoyancy][validation]") {
   // Released from the same place; it sinks to the floor (2 dp below the water's bottom layer).
-  const WetScene wet = cube_in_tank(2000.0, kSurface - 3 * kDp, "granite");
+  // A block of water a layer wide on each y side: a cube spanning the periodic width is its own
+  // periodic neighbour, which no contact keeps from turning about x, and on the granite floor
+  // it was kicked sideways and thrown out of the tank (measured 2026-12-20, commit 0e508a4:
+  // lateral speeds to 0.6 m/s from t = 0.36 s, out of the water at 0.82 s). With the water gap
+  // it rests at dp/2: bottom face 0.00625 m, max |v| 2.1e-7 m/s in [2, 3.5] s and 3.1e-7 m/s in
+  // [3.5, 5] s.
+  const WetScene wet = cube_in_tank(2000.0, kSurface - 3 * kDp, "granite", 1);
   SceneRun run(wet.data, 2);
   double early = 0.0, late = 0.0;  // largest |v| of the cube in [2, 3.5] s and [3.5, 5] s
   while (run.time() < 5.0) {
