@@ -52,21 +52,6 @@ __global__ void mark_outgoing_kernel(const Vector3d* __restrict__ positions,
   if (!owned || outside) flags[i] = kLeavesDevice;
 }
 
-__global__ void gather_outgoing_kernel(
-    const std::uint32_t* __restrict__ list, std::uint32_t listed,
-    const Vector3d* __restrict__ positions, const float4* __restrict__ velocity_density,
-    const std::uint32_t* __restrict__ kinds, const std::uint32_t* __restrict__ ids,
-    Vector3d* __restrict__ listed_positions, float4* __restrict__ listed_velocity_density,
-    std::uint32_t* __restrict__ listed_kinds, std::uint32_t* __restrict__ listed_ids) {
-  const std::uint32_t k = blockIdx.x * blockDim.x + threadIdx.x;
-  if (k >= listed) return;
-  const std::uint32_t i = list[k];
-  listed_positions[k] = positions[i];
-  listed_velocity_density[k] = velocity_density[i];
-  listed_kinds[k] = kinds[i];
-  listed_ids[k] = ids[i];
-}
-
 // max |v| over the owned particles (the halo-motion check); `maximum` starts at 0.
 __global__ void maximum_owned_speed_kernel(const float4* __restrict__ velocity_density,
                                            const std::uint8_t* __restrict__ halo,
@@ -170,10 +155,11 @@ class RankStaging {
         cudaMemcpy(&listed, scratch.listed_count, sizeof(listed), cudaMemcpyDeviceToHost));
     outgoing.resize(listed, verlet);
     if (listed == 0) return;
-    gather_outgoing_kernel<<<block_count(listed), kBlockSize>>>(
+    // The sort's gather (target[k] = source[list[k]]) packs them.
+    reorder_kernel<<<block_count(listed), kBlockSize>>>(
         scratch.list, listed, arrays.positions, arrays.velocity_density, arrays.kinds, arrays.ids,
         scratch.positions, scratch.velocity_density, scratch.kinds, scratch.ids);
-    SCREE_CUDA_CHECK_LAUNCH("gather_outgoing_kernel");
+    SCREE_CUDA_CHECK_LAUNCH("reorder_kernel");
     float4* packed = packed_.reserve(listed);
     copy_to_host(outgoing.position.data(), scratch.positions, listed);
     copy_to_host(outgoing.kind.data(), scratch.kinds, listed);
