@@ -152,7 +152,61 @@ struct CellNeighbourWalker {
              const CellCoordinates&) { visit(begin, end, shift); });
   }
 
+  // The walk row by row, for callers that go through the rows in step (the CUDA backend's
+  // compacted pass: every thread of a warp at the same row, compacted_rates.cuh). Row r of
+  // row_count() is dz = r / (2k_y + 1) - k_z, dy = r % (2k_y + 1) - k_y: rows 0, 1, ... visit
+  // for_each_run's runs in its order; a row outside a non-periodic domain has none.
+  SCREE_HOSTDEVICE SCREE_FORCEINLINE int row_count() const {
+    return (2 * grid.search_range[1] + 1) * (2 * grid.search_range[2] + 1);
+  }
+  template <class Visit>
+  SCREE_HOSTDEVICE SCREE_FORCEINLINE void for_each_run_in_row(const CellCoordinates& centre,
+                                                              int row, Visit&& visit) const {
+    const int width = 2 * grid.search_range[1] + 1;
+    int cell_z = centre.z + row / width - grid.search_range[2];
+    int cell_y = centre.y + row % width - grid.search_range[1];
+    double shift_z, shift_y;
+    if (!grid.wrap(2, cell_z, shift_z) || !grid.wrap(1, cell_y, shift_y)) return;
+    visit_row(centre.x, -grid.search_range[0], grid.search_range[0], cell_y, cell_z, shift_y,
+              shift_z, visit);
+  }
+
  private:
+  // The runs of row (cell_y, cell_z) from x cell centre_x + low_x to centre_x + high_x: one run,
+  // or with periodic x up to three (inside, wrapped below, wrapped above).
+  template <class Visit>
+  SCREE_HOSTDEVICE SCREE_FORCEINLINE void visit_row(int centre_x, int low_x, int high_x, int cell_y,
+                                                    int cell_z, double shift_y, double shift_z,
+                                                    Visit&& visit) const {
+    if (!grid.periodic[0]) {
+      const int first = centre_x + low_x < 0 ? 0 : centre_x + low_x;
+      const int last = centre_x + high_x >= grid.counts[0] ? grid.counts[0] - 1 : centre_x + high_x;
+      visit(cell_begin[grid.linear_index(first, cell_y, cell_z)],
+            cell_begin[grid.linear_index(last, cell_y, cell_z) + 1],
+            Vector3d{0.0, shift_y, shift_z}, CellCoordinates{first, cell_y, cell_z});
+      return;
+    }
+    // Periodic x: up to three runs (wrapped below, inside, wrapped above).
+    const int first = centre_x + low_x;
+    const int last = centre_x + high_x;
+    const int inside_first = first < 0 ? 0 : first;
+    const int inside_last = last >= grid.counts[0] ? grid.counts[0] - 1 : last;
+    visit(cell_begin[grid.linear_index(inside_first, cell_y, cell_z)],
+          cell_begin[grid.linear_index(inside_last, cell_y, cell_z) + 1],
+          Vector3d{0.0, shift_y, shift_z}, CellCoordinates{inside_first, cell_y, cell_z});
+    if (first < 0) {
+      visit(cell_begin[grid.linear_index(first + grid.counts[0], cell_y, cell_z)],
+            cell_begin[grid.linear_index(grid.counts[0] - 1, cell_y, cell_z) + 1],
+            Vector3d{-grid.period.x, shift_y, shift_z},
+            CellCoordinates{first + grid.counts[0], cell_y, cell_z});
+    }
+    if (last >= grid.counts[0]) {
+      visit(cell_begin[grid.linear_index(0, cell_y, cell_z)],
+            cell_begin[grid.linear_index(last - grid.counts[0], cell_y, cell_z) + 1],
+            Vector3d{grid.period.x, shift_y, shift_z}, CellCoordinates{0, cell_y, cell_z});
+    }
+  }
+
   template <class Visit>
   SCREE_HOSTDEVICE SCREE_FORCEINLINE void walk(const CellCoordinates& centre, const int low[3],
                                                const int high[3], Visit&& visit) const {
@@ -164,34 +218,7 @@ struct CellNeighbourWalker {
         int cell_y = centre.y + dy;
         double shift_y;
         if (!grid.wrap(1, cell_y, shift_y)) continue;
-        if (!grid.periodic[0]) {
-          const int first = centre.x + low[0] < 0 ? 0 : centre.x + low[0];
-          const int last =
-              centre.x + high[0] >= grid.counts[0] ? grid.counts[0] - 1 : centre.x + high[0];
-          visit(cell_begin[grid.linear_index(first, cell_y, cell_z)],
-                cell_begin[grid.linear_index(last, cell_y, cell_z) + 1],
-                Vector3d{0.0, shift_y, shift_z}, CellCoordinates{first, cell_y, cell_z});
-          continue;
-        }
-        // Periodic x: up to three runs (wrapped below, inside, wrapped above).
-        const int first = centre.x + low[0];
-        const int last = centre.x + high[0];
-        const int inside_first = first < 0 ? 0 : first;
-        const int inside_last = last >= grid.counts[0] ? grid.counts[0] - 1 : last;
-        visit(cell_begin[grid.linear_index(inside_first, cell_y, cell_z)],
-              cell_begin[grid.linear_index(inside_last, cell_y, cell_z) + 1],
-              Vector3d{0.0, shift_y, shift_z}, CellCoordinates{inside_first, cell_y, cell_z});
-        if (first < 0) {
-          visit(cell_begin[grid.linear_index(first + grid.counts[0], cell_y, cell_z)],
-                cell_begin[grid.linear_index(grid.counts[0] - 1, cell_y, cell_z) + 1],
-                Vector3d{-grid.period.x, shift_y, shift_z},
-                CellCoordinates{first + grid.counts[0], cell_y, cell_z});
-        }
-        if (last >= grid.counts[0]) {
-          visit(cell_begin[grid.linear_index(0, cell_y, cell_z)],
-                cell_begin[grid.linear_index(last - grid.counts[0], cell_y, cell_z) + 1],
-                Vector3d{grid.period.x, shift_y, shift_z}, CellCoordinates{0, cell_y, cell_z});
-        }
+        visit_row(centre.x, low[0], high[0], cell_y, cell_z, shift_y, shift_z, visit);
       }
     }
   }

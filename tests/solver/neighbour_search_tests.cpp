@@ -3,7 +3,9 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <set>
+#include <tuple>
 #include <utility>
+#include <vector>
 
 #include "solver/backend/solver_settings.hpp"
 #include "solver/neighbors/cell_grid.hpp"
@@ -59,6 +61,28 @@ void compare_with_brute_force(int dimensions, bool periodic, int cell_divisions)
           }
         });
   }
+  // The walk row by row (the CUDA backend's compacted pass) visits the same runs in the same
+  // order, with the same shifts and first cells.
+  using Run = std::tuple<std::uint32_t, std::uint32_t, double, double, double, int, int, int>;
+  std::size_t rows_with_runs = 0;
+  for (std::uint32_t a = 0; a < sorted.size(); ++a) {
+    std::vector<Run> whole, by_row;
+    const auto recorder = [](std::vector<Run>& runs) {
+      return [&runs](std::uint32_t begin, std::uint32_t end, const scree::Vector3d& shift,
+                     const scree::CellCoordinates& first) {
+        runs.emplace_back(begin, end, shift.x, shift.y, shift.z, first.x, first.y, first.z);
+      };
+    };
+    walker.for_each_run(sorted[a], recorder(whole));
+    const scree::CellCoordinates centre = grid.cell_of(sorted[a]);
+    for (int row = 0; row < walker.row_count(); ++row) {
+      const std::size_t before = by_row.size();
+      walker.for_each_run_in_row(centre, row, recorder(by_row));
+      rows_with_runs += by_row.size() > before;
+    }
+    REQUIRE(by_row == whole);
+  }
+  REQUIRE(rows_with_runs > sorted.size());
   for (std::uint32_t a = 0; a < positions.size(); ++a)
     for (std::uint32_t b = 0; b < positions.size(); ++b) {
       if (a == b) continue;

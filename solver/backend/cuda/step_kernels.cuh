@@ -1,11 +1,14 @@
 // The kernels of one CUDA time step. Each is a thin loop body (one thread per particle) around the
 // shared HOSTDEVICE functions: CellGrid::cell_of, compute_fluid_rates, symplectic_predictor /
-// symplectic_corrector, verlet_update and check_particle. No physics formula lives here.
+// symplectic_corrector, verlet_update and check_particle. No physics formula lives here. The two
+// interaction kernels take compute_fluid_rates with its candidates compacted per warp
+// (compacted_rates.cuh).
 #pragma once
 
 #include <cstdint>
 #include <cub/block/block_reduce.cuh>
 
+#include "solver/backend/cuda/compacted_rates.cuh"
 #include "solver/backend/cuda/device_particle_view.cuh"
 #include "solver/backend/particle_checks.hpp"
 #include "solver/integrators/symplectic.hpp"
@@ -128,12 +131,14 @@ __global__ void __launch_bounds__(kBlockSize)
     rates_kernel(DeviceParticleView particles, CellNeighbourWalker walker, FluidModel model,
                  Kernel kernel, std::uint32_t count, float4* __restrict__ rates,
                  StepCounters* counters, Vector3d* __restrict__ shift_velocities = nullptr) {
+  __shared__ KeptPairStorage<kBlockSize> kept;
   const std::uint32_t a = blockIdx.x * blockDim.x + threadIdx.x;
   float force = 0.0f;
   float viscous_rate = 0.0f;
+  // Every thread of the block walks (those past the last particle walk nothing): the warps vote.
+  const ParticleRates result = compute_fluid_rates_compacted<kShifting, kTensile>(
+      a < count ? a : 0u, a < count, particles, walker, model, kernel, kept.column(threadIdx.x));
   if (a < count) {
-    const ParticleRates result =
-        compute_fluid_rates<kShifting, kTensile>(a, particles, walker, model, kernel);
     rates[a] = make_float4(result.acceleration.x, result.acceleration.y, result.acceleration.z,
                            result.density_rate);
     if constexpr (kShifting) {
@@ -204,10 +209,13 @@ __global__ void __launch_bounds__(kBlockSize)
                      ParticleLimits limits, Vector3d* __restrict__ positions,
                      float4* __restrict__ velocity_density, std::uint8_t* __restrict__ flags,
                      StepCounters* counters, BodyCoupling coupling = {}) {
+  __shared__ KeptPairStorage<kBlockSize> kept;
   const std::uint32_t a = blockIdx.x * blockDim.x + threadIdx.x;
+  // Every thread walks (those past the last particle nothing): the warps vote in the walk.
+  const ParticleRates rates = compute_fluid_rates_compacted<kShifting, kTensile>(
+      a < count ? a : 0u, a < count, half_particles, walker, model, kernel,
+      kept.column(threadIdx.x));
   if (a >= count) return;
-  const ParticleRates rates =
-      compute_fluid_rates<kShifting, kTensile>(a, half_particles, walker, model, kernel);
   const std::uint32_t kind = half_particles.kind(a);
   ParticleSnapshot end = symplectic_corrector(
       load_snapshot(positions, velocity_density, a), half_particles.density(a), rates.acceleration,

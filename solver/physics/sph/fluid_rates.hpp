@@ -200,10 +200,29 @@ struct FluidRatesSum {
                                                         const FluidModel& model,
                                                         const Kernel& kernel) {
     const std::uint32_t kind_b = particles.kind(b);
-    if (centre.type != ParticleType::fluid && !is_fluid(kind_b)) return;
+    if (!pairs_with_kind(kind_b)) return;
     const Vector3f r_ab = to_float(shifted_position_a - particles.position(b));
     const float distance_squared = squared_norm(r_ab);
-    if (distance_squared >= model.support_squared || distance_squared < 1e-18f) return;
+    if (!inside_support(distance_squared, model)) return;
+    add_pair(b, kind_b, r_ab, distance_squared, particles, model, kernel);
+  }
+
+  // add_candidate's two tests: a solid pairs with fluid only; b = a (distance 0) and candidates
+  // at or beyond the support do not pair.
+  SCREE_HOSTDEVICE SCREE_FORCEINLINE bool pairs_with_kind(std::uint32_t kind_b) const {
+    return centre.type == ParticleType::fluid || is_fluid(kind_b);
+  }
+  SCREE_HOSTDEVICE SCREE_FORCEINLINE static bool inside_support(float distance_squared,
+                                                                const FluidModel& model) {
+    return distance_squared < model.support_squared && distance_squared >= 1e-18f;
+  }
+
+  // The terms of a pair that passed both tests, with its r_ab and |r_ab|^2.
+  template <class View>
+  SCREE_HOSTDEVICE SCREE_FORCEINLINE void add_pair(std::uint32_t b, std::uint32_t kind_b,
+                                                   const Vector3f& r_ab, float distance_squared,
+                                                   const View& particles, const FluidModel& model,
+                                                   const Kernel& kernel) {
     // Walls use no pressure term (and the GPU's view computes it from the density).
     const float pressure_term_b =
         centre.type == ParticleType::boundary ? 0.0f : particles.pressure_term(b);
