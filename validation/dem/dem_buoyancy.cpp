@@ -97,6 +97,8 @@ std::vector<ResultRecord> run_buoyancy(const Options& options) {
     const Tank tank = make_tank(sides[index]);
     ResultRecord record;
     record.case_name = "buoyancy";
+    record.reference =
+        "Archimedes: a cube of density 500 in water of 1000 floats at a draft of 0.5 side";
     record.title = "Floating cube (density 500): equilibrium draft against Archimedes";
     record.resolution = "side=" + std::to_string(tank.side) + "dp";
     record.resolution_index = index;
@@ -106,6 +108,7 @@ std::vector<ResultRecord> run_buoyancy(const Options& options) {
     record.particles = data.parameters.fluid_count + data.parameters.boundary_count;
     SceneRun run(data, options.threads, options.backend);
     record.backend = options.backend;
+    if (options.backend == "gpu") record.device = run.backend().name();
     const double half_side = 0.5 * tank.side * tank.dp;  // centre to face
     double draft_sum = 0.0;
     int samples = 0;

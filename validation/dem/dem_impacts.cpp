@@ -112,10 +112,12 @@ namespace {
 constexpr double kRadius = 0.01;
 const int kRadiusCells[] = {3, 5, 8};
 
-ResultRecord impact_record(const std::string& name, const std::string& title, int index) {
+ResultRecord impact_record(const std::string& name, const std::string& title,
+                           const std::string& reference, int index) {
   ResultRecord record;
   record.case_name = name;
   record.title = title;
+  record.reference = reference;
   record.resolution = "R=" + std::to_string(kRadiusCells[index]) + "dp";
   record.resolution_index = index;
   record.dp = kRadius / kRadiusCells[index];
@@ -130,7 +132,10 @@ std::vector<ResultRecord> run_restitution(const Options& options) {
     if (!options.runs_resolution(index)) continue;
     ResultRecord record = impact_record(
         "dem_restitution",
-        "Normal impact restitution of particle spheres (steel, aluminium, lead; 0.1-5 m/s)", index);
+        "Normal impact restitution of particle spheres (steel, aluminium, lead; 0.1-5 m/s)",
+        "the requested e of the seed's table (steel 0.85, aluminium 0.75, lead 0.40) through the "
+        "calibrated Hertz damping; closed forms in ../shared/reference/dem/hertz_normal_impact.md",
+        index);
     const double start = wall_clock();
     double worst = 0.0;
     for (const char* name : {"steel", "aluminium", "lead"}) {
@@ -173,7 +178,11 @@ std::vector<ResultRecord> run_contact_time(const Options& options) {
   for (int index = 0; index < 3; ++index) {
     if (!options.runs_resolution(index)) continue;
     ResultRecord record = impact_record(
-        "dem_contact_time", "Elastic (e = 1) Hertz contact time and kinetic energy kept", index);
+        "dem_contact_time", "Elastic (e = 1) Hertz contact time and kinetic energy kept",
+        "Hertz contact time of the particle-level contact, t_c = 2.868 (m*^2 / (R* E*^2 "
+        "v))^(1/5) with R* = dp/4 (Johnson 1985, ch. 11; "
+        "../shared/reference/dem/hertz_normal_impact.md)",
+        index);
     const double start = wall_clock();
     double time_worst = 0.0, energy_worst = 0.0;
     for (const char* name : {"steel", "lead"}) {

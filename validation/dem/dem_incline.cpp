@@ -96,6 +96,9 @@ std::vector<ResultRecord> run_incline(const Options& options) {
     const Block& block = kBlocks[index];
     ResultRecord record;
     record.case_name = "dem_incline";
+    record.reference =
+        "a = g (sin theta - mu cos theta), and no creep while tan theta < mu_s "
+        "(../shared/reference/dem/friction_and_incline.md)";
     record.title =
         "Block on a 30 degree incline: sliding at g (sin - mu cos), sticking without creep";
     record.resolution = "block" + std::to_string(block.side) + "x" + std::to_string(block.side) +

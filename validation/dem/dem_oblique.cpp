@@ -73,6 +73,9 @@ std::vector<ResultRecord> run_oblique(const Options& options) {
     if (!options.runs_resolution(index)) continue;
     ResultRecord record;
     record.case_name = "dem_oblique";
+    record.reference =
+        "Chung & Ooi (2011), Granular Matter 13:643, test 4, and rigid-body Coulomb impact theory "
+        "(../shared/reference/dem/friction_and_incline.md)";
     record.title = "Chung & Ooi (2011) test 4: oblique impact, tangential restitution and spin";
     record.resolution = "R=" + std::to_string(kRadiusCells[index]) + "dp";
     record.resolution_index = index;

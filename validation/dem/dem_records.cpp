@@ -2,8 +2,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
+#include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 #include "dem_validation.hpp"
 
@@ -65,6 +68,28 @@ std::string file_safe(const std::string& text) {
 
 }  // namespace
 
+std::string device_description() {
+  std::string model = "CPU";
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  for (std::string line; std::getline(cpuinfo, line);) {
+    if (line.rfind("model name", 0) == 0) {
+      const std::size_t colon = line.find(':');
+      if (colon != std::string::npos) model = line.substr(line.find_first_not_of(" \t", colon + 1));
+      break;
+    }
+  }
+  return model + ", " + std::to_string(std::thread::hardware_concurrency()) + " cores";
+}
+
+std::string today() {
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char buffer[16];
+  std::strftime(buffer, sizeof buffer, "%Y-%m-%d", &utc);
+  return buffer;
+}
+
 Metric& ResultRecord::add(const std::string& name, double value, double tolerance,
                           const std::string& unit, const std::string& description) {
   Metric metric;
@@ -100,8 +125,9 @@ void ResultRecord::finish() {
 std::string record_json(const ResultRecord& r) {
   std::ostringstream out;
   out << "{\"case\": " << json_string(r.case_name) << ", \"title\": " << json_string(r.title)
-      << ", \"backend\": " << json_string(r.backend) << ", \"device\": "
-      << json_string(r.backend == "gpu" ? "GPU (CUDA backend)" : "CPU (OpenMP backend)")
+      << ", \"backend\": " << json_string(r.backend)
+      << ", \"device\": " << json_string(r.device.empty() ? device_description() : r.device)
+      << ", \"date\": " << json_string(today()) << ",\n \"reference\": " << json_string(r.reference)
       << ",\n \"resolution\": " << json_string(r.resolution)
       << ", \"resolution_index\": " << r.resolution_index << ", \"dp\": " << json_number(r.dp)
       << ", \"particles\": " << r.particles << ",\n \"steps\": " << r.steps
@@ -124,7 +150,8 @@ std::string record_json(const ResultRecord& r) {
 }
 
 std::string record_file_name(const ResultRecord& r) {
-  return file_safe(r.case_name) + "__" + file_safe(r.resolution) + "__cpu.json";
+  return file_safe(r.case_name) + "__" + file_safe(r.resolution) + "__" + file_safe(r.backend) +
+         ".json";
 }
 
 std::string stability_json(const std::vector<StabilityRun>& runs) {
@@ -133,6 +160,8 @@ std::string stability_json(const std::vector<StabilityRun>& runs) {
       << json_string(
              "DEM impact stability: material stiffness x time step (multiple of the contact "
              "time-step bound) x DEM sub-stepping")
+      << ", \"backend\": \"cpu\", \"device\": " << json_string(device_description())
+      << ", \"date\": " << json_string(today())
       << ",\n \"axes\": [\"material\", \"step_multiplier\", \"substeps\"],\n \"runs\": [";
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const StabilityRun& s = runs[i];

@@ -44,6 +44,8 @@ struct ResultRecord {
   double wall_seconds = 0.0;
   std::string status = "finished";
   std::string backend = "cpu";
+  std::string reference;  // what the scene is compared with, and where that comes from
+  std::string device;     // empty: this machine's CPU (device_description)
   std::vector<Metric> metrics;
   std::string headline;  // the name of the metric that is the headline error
   // The metric the exit status and the unit test hold to (empty: the headline); buoyancy's
@@ -88,6 +90,11 @@ std::vector<StabilityRun> run_stability_map(const Options& options);
 
 // Output: the record as JSON (validation/README.md), its file name
 // "<case>__<resolution>__cpu.json", the stability map as JSON, and the printed tables.
+// This machine's CPU as validate.py names it: "<model name>, <N> cores".
+std::string device_description();
+// Today's date, UTC, as YYYY-MM-DD.
+std::string today();
+
 std::string record_json(const ResultRecord& record);
 std::string record_file_name(const ResultRecord& record);
 std::string stability_json(const std::vector<StabilityRun>& runs);

@@ -30,7 +30,15 @@ void check_records(const std::vector<ResultRecord>& records, const char* name) {
       INFO(metric.name << " = " << metric.value << " (tolerance " << metric.tolerance << ")");
       CHECK(metric.pass);
     }
+    CHECK(!record.reference.empty());
     const std::string json = record_json(record);
+    CHECK(json.find("\"reference\": \"" + record.reference + "\"") != std::string::npos);
+    CHECK(json.find("\"device\": \"" + device_description() + "\"") != std::string::npos);
+    CHECK(json.find("\"date\": \"" + today() + "\"") != std::string::npos);
+    const std::string file = record_file_name(record);
+    CHECK(file.rfind(std::string(name) + "__", 0) == 0);
+    CHECK(file.size() > 10);
+    CHECK(file.compare(file.size() - 10, 10, "__cpu.json") == 0);
     for (const char* key :
          {"\"case\"", "\"backend\": \"cpu\"", "\"resolution\"", "\"resolution_index\"", "\"dp\"",
           "\"particles\"", "\"steps\"", "\"wall_seconds\"", "\"status\"", "\"metrics\"",
@@ -87,7 +95,8 @@ TEST_CASE("the DEM stability map: sub-stepping keeps every impact stable", "[dem
   }
   CHECK(some_failure);  // the map can fail: uncapped steps far past the bound do
   const std::string json = stability_json(runs);
-  for (const char* key : {"\"map\": \"dem\"", "\"axes\"", "\"runs\"", "\"stable\"", "\"reason\"",
-                          "\"simulated_time\"", "\"wall_seconds\""})
+  for (const char* key :
+       {"\"map\": \"dem\"", "\"backend\": \"cpu\"", "\"device\"", "\"date\"", "\"axes\"",
+        "\"runs\"", "\"stable\"", "\"reason\"", "\"simulated_time\"", "\"wall_seconds\""})
     CHECK(json.find(key) != std::string::npos);
 }
