@@ -11,8 +11,10 @@
 #                       frame falls inside the timed loop)
 #   SCREE_BENCH_TESTS   0 skips the tests
 #   SCREE_BENCH_VALIDATION  0 skips gpu_validation_tests (minutes) but runs the other tests
-#   SCREE_BENCH_BASELINE  another scree-solver binary (e.g. one built at an earlier commit): each
-#                       resolution runs with it too, on the same case, for a before/after table
+#   SCREE_BENCH_BASELINE  another scree-solver binary (e.g. one built at an earlier commit), or
+#                       several separated by spaces: each resolution runs with them too, on the
+#                       same case, for a before/after table (one is labelled "baseline", several
+#                       by their file names)
 #   SCREE_BENCH_SANITIZE  1 also runs two small parity tests (fluid, bodies) under
 #                       compute-sanitizer memcheck
 set -uo pipefail
@@ -93,10 +95,13 @@ for k in "${!dps[@]}"; do
   case_dir="$work/dambreak3d_$dp"
   echo "== dam break dp = $dp: $count steps"
   "$tools/scree-gencase" cases/dambreak3d/case.xml "$case_dir" --dp "$dp" --quiet || { status=1; continue; }
-  solvers=("$build/solver/scree-solver")
-  [ -n "${SCREE_BENCH_BASELINE:-}" ] && solvers=("$SCREE_BENCH_BASELINE" "$build/solver/scree-solver")
+  read -r -a alternatives <<< "${SCREE_BENCH_BASELINE:-}"
+  solvers=("${alternatives[@]}" "$build/solver/scree-solver")
   for solver in "${solvers[@]}"; do
-  label=$([ "$solver" = "${SCREE_BENCH_BASELINE:-}" ] && echo baseline || echo this)
+  label=this
+  if [ "$solver" != "$build/solver/scree-solver" ]; then
+    label=$([ "${#alternatives[@]}" = 1 ] && echo baseline || basename "$solver")
+  fi
   rm -rf "$work/run_$dp"
   SCREE_CUDA_PHASE_TIMES="$work/phases_$dp.txt" "$solver" "$case_dir" \
     "$work/run_$dp" --backend gpu --max-steps "$count" --quiet 2>&1 | tail -3 || status=1

@@ -28,8 +28,12 @@
 namespace scree::cuda {
 
 // Kept pairs per thread between two evaluations (shared memory: 5 B each, 30 KB for a block of
-// 128 threads, so that 7 blocks fit on an SM as the kernels' registers allow).
-constexpr int kKeptPairs = 48;
+// 128 threads, so that 7 blocks fit on an SM as the kernels' registers allow). A build may set
+// SCREE_CUDA_KEPT_PAIRS to measure another size (bench/gpu/kept_pairs.sh).
+#ifndef SCREE_CUDA_KEPT_PAIRS
+#define SCREE_CUDA_KEPT_PAIRS 48
+#endif
+constexpr int kKeptPairs = SCREE_CUDA_KEPT_PAIRS;
 constexpr int kKeptFlushLevel = kKeptPairs / 2;
 
 // A thread's column of the block's kept-pair arrays (entry k at k * stride).
