@@ -29,7 +29,7 @@ namespace scree::cuda {
 
 // Kept pairs per thread between two evaluations (shared memory: 5 B each, 30 KB for a block of
 // 128 threads, so that 7 blocks fit on an SM as the kernels' registers allow). A build may set
-// SCREE_CUDA_KEPT_PAIRS to measure another size (bench/gpu/kept_pairs.sh).
+// SCREE_CUDA_KEPT_PAIRS (CMAKE_CUDA_FLAGS=-DSCREE_CUDA_KEPT_PAIRS=N) to measure another size.
 #ifndef SCREE_CUDA_KEPT_PAIRS
 #define SCREE_CUDA_KEPT_PAIRS 48
 #endif
