@@ -73,6 +73,22 @@ struct CellGrid {
   }
 };
 
+// The periodic image of a run of the walk (its `shift`) in one byte: each axis's shift (-1, 0,
+// +1 periods) in base 3. Kept with candidates that are visited again later (DEM contact
+// candidates, the GPU's compacted pairs).
+SCREE_HOSTDEVICE SCREE_FORCEINLINE std::uint8_t encode_image(const Vector3d& shift) {
+  const int x = shift.x > 0.0 ? 2 : (shift.x < 0.0 ? 0 : 1);
+  const int y = shift.y > 0.0 ? 2 : (shift.y < 0.0 ? 0 : 1);
+  const int z = shift.z > 0.0 ? 2 : (shift.z < 0.0 ? 0 : 1);
+  return static_cast<std::uint8_t>(x + 3 * y + 9 * z);
+}
+
+SCREE_HOSTDEVICE SCREE_FORCEINLINE Vector3d decode_image(std::uint8_t image,
+                                                         const Vector3d& period) {
+  const int x = image % 3 - 1, y = (image / 3) % 3 - 1, z = image / 9 - 1;
+  return {x == 0 ? 0.0 : x * period.x, y == 0 ? 0.0 : y * period.y, z == 0 ? 0.0 : z * period.z};
+}
+
 // Whether any cell around `position` (the cells the walk below visits) has its flag set; used to
 // skip wall particles with no fluid within reach, whose rates are exactly zero.
 SCREE_HOSTDEVICE SCREE_FORCEINLINE bool any_flagged_cell_around(const CellGrid& grid,

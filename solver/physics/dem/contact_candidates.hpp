@@ -38,20 +38,6 @@ SCREE_HOSTDEVICE SCREE_FORCEINLINE double candidate_search_radius(float dp) {
   return static_cast<double>(kDemSearchRadius + 2.0f * kCandidateMargin) * dp;
 }
 
-// The periodic image of a candidate: each axis's shift (-1, 0, +1 periods) in base 3.
-SCREE_HOSTDEVICE SCREE_FORCEINLINE std::uint8_t encode_image(const Vector3d& shift) {
-  const int x = shift.x > 0.0 ? 2 : (shift.x < 0.0 ? 0 : 1);
-  const int y = shift.y > 0.0 ? 2 : (shift.y < 0.0 ? 0 : 1);
-  const int z = shift.z > 0.0 ? 2 : (shift.z < 0.0 ? 0 : 1);
-  return static_cast<std::uint8_t>(x + 3 * y + 9 * z);
-}
-
-SCREE_HOSTDEVICE SCREE_FORCEINLINE Vector3d decode_image(std::uint8_t image,
-                                                         const Vector3d& period) {
-  const int x = image % 3 - 1, y = (image / 3) % 3 - 1, z = image / 9 - 1;
-  return {x == 0 ? 0.0 : x * period.x, y == 0 ? 0.0 : y * period.y, z == 0 ? 0.0 : z * period.z};
-}
-
 // Calls emit(j, image) for each candidate of body particle i, in walk order.
 template <class View, class Walker, class Emit>
 SCREE_HOSTDEVICE void for_each_contact_candidate(std::uint32_t i, const View& particles,
