@@ -110,7 +110,7 @@ struct CompactedRates {
       const std::uint32_t b = kept.index[k * kept.stride];
       const Vector3d shifted_position_a =
           periodic ? sum.position_a - decode_image(kept.image[k * kept.stride], walker.grid.period)
-                   : sum.position_a - Vector3d{0.0, 0.0, 0.0};
+                   : sum.position_a;  // the same bits as position_a - {0, 0, 0}
       const Vector3f r_ab = to_float(shifted_position_a - particles.position(b));
       sum.add_pair(b, particles.kind(b), r_ab, squared_norm(r_ab), particles, model, kernel);
     }

@@ -88,13 +88,13 @@ std::vector<ResultRecord> run_oblique(const Options& options);
 std::vector<ResultRecord> run_buoyancy(const Options& options);
 std::vector<StabilityRun> run_stability_map(const Options& options);
 
-// Output: the record as JSON (validation/README.md), its file name
-// "<case>__<resolution>__cpu.json", the stability map as JSON, and the printed tables.
 // This machine's CPU as validate.py names it: "<model name>, <N> cores".
 std::string device_description();
 // Today's date, UTC, as YYYY-MM-DD.
 std::string today();
 
+// Output: the record as JSON (validation/README.md), its file name
+// "<case>__<resolution>__<backend>.json", the stability map as JSON, and the printed tables.
 std::string record_json(const ResultRecord& record);
 std::string record_file_name(const ResultRecord& record);
 std::string stability_json(const std::vector<StabilityRun>& runs);
