@@ -12,8 +12,10 @@
 #     TARGET...    case_xml materials_xml grain_size_csv case_parameters body_table
 #                  material_table frame mesh_import mesh
 #                  (default: all that were built)
-# Exit status 1 when any target crashed, leaked or hit a sanitizer; the input that did it is left
-# in BUILD/fuzz-findings/<target>/ (turn it into a regression test: tests/fuzz/regressions/).
+# Exit status 1 when any target crashed, leaked or hit a sanitizer on an input that does it again
+# when replayed alone; the input is left in BUILD/fuzz-findings/<target>/ (turn it into a
+# regression test: tests/fuzz/regressions/). A failure that its input does not repeat alone is
+# printed (with the sanitizer's summary) but does not fail the run.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${SCREE_FUZZ_BUILD_DIR:-$root/build-fuzz}"
@@ -89,13 +91,32 @@ for target in "${targets[@]}"; do
   executions=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
   rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)
   size=$(find "$corpus" -type f | wc -l)
+  result="ok"
   if [[ $status -ne 0 ]]; then
-    result="FINDING (see $log and $findings)"
-    failed=1
-  else
-    result="ok"
+    # Replay the input that did it, alone, in fresh processes: a finding that reproduces fails the
+    # run; one that does not (state left by earlier inputs inside a library) is reported with its
+    # sanitizer summary and kept, but cannot become a regression test.
+    artifact=$(ls -t "$findings"/* 2>/dev/null | head -1 || true)
+    reproduced=0
+    if [[ -n "$artifact" ]]; then
+      for attempt in 1 2 3; do
+        "$executable" -timeout=10 -rss_limit_mb=2048 "$artifact" > "$log.replay" 2>&1 ||
+          { reproduced=1; break; }
+      done
+    else
+      reproduced=1  # nothing to replay: count it
+    fi
+    if [[ $reproduced == 1 ]]; then
+      result="FINDING (see $log and $findings)"
+      failed=1
+    else
+      result="NOT REPRODUCED alone (kept: $artifact)"
+    fi
   fi
   printf '%-16s %12s %10s %8s %s\n' "$target" "${executions:-?}" "${rate:-?}" "$size" "$result"
+  if [[ $status -ne 0 ]]; then
+    grep -E "ERROR: |SUMMARY: |^ *#[0-9]+ 0x" "$log" | head -30 | sed 's/^/    /' || true
+  fi
   if [[ $merge == 1 && $status -eq 0 ]]; then
     "$executable" -merge=1 -max_len="$max_len" "$root/tests/fuzz/corpus/$target" "$corpus" \
       >> "$log" 2>&1

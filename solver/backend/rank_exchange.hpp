@@ -67,8 +67,21 @@ class RankExchange {
   // entries): the result is then the set that replaces them.
   virtual void exchange(ParticleState& state, std::vector<std::uint8_t>& halo,
                         const std::vector<std::uint8_t>& drop, MemberSprings springs) = 0;
+  // exchange() in three calls, so that the messages travel while the backend computes:
+  // begin_exchange copies what it sends (the caller may change `state` and the springs of the
+  // particles it keeps afterwards) and starts the messages, progress_exchange lets them advance
+  // (call it now and then meanwhile), finish_exchange waits for them and leaves in `state` and
+  // `halo` what exchange() would have (the springs of the migrants received are written then).
+  // Every rank calls them in the same order.
+  virtual void begin_exchange(const ParticleState& state, const std::vector<std::uint8_t>& halo,
+                              const std::vector<std::uint8_t>& drop, MemberSprings springs) = 0;
+  virtual void progress_exchange() = 0;
+  virtual void finish_exchange(ParticleState& state, std::vector<std::uint8_t>& halo) = 0;
   // What the next exchange() needs to see (above).
   virtual ExchangeInterior interior() const = 0;
+  // Whether `position` lies within `width` m of this rank's part (inside it too; through a
+  // periodic boundary on a periodic axis).
+  virtual bool near_part(const Vector3d& position, double width) const = 0;
 
   // Combined over all ranks in place; every rank gets the same bits.
   virtual void sum(double* values, std::size_t count) = 0;

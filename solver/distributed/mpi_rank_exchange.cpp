@@ -4,6 +4,7 @@
 #include <cstring>
 #include <iomanip>
 #include <limits>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -60,29 +61,6 @@ std::size_t offsets_of(const std::vector<int>& bytes, std::vector<int>& offsets)
   return total;
 }
 
-// Sends outgoing[r] to rank r, returns what every rank sent to this one (in rank order).
-template <class T>
-std::vector<T> all_to_all(MPI_Comm communicator, const std::vector<std::vector<T>>& outgoing) {
-  const int ranks = static_cast<int>(outgoing.size());
-  std::vector<int> send_bytes(ranks), receive_bytes(ranks), send_offsets, receive_offsets;
-  for (int r = 0; r < ranks; ++r) send_bytes[r] = to_int(outgoing[r].size() * sizeof(T));
-  const std::size_t total_send = offsets_of(send_bytes, send_offsets);
-  check(MPI_Alltoall(send_bytes.data(), 1, MPI_INT, receive_bytes.data(), 1, MPI_INT, communicator),
-        "MPI_Alltoall");
-  const std::size_t total_receive = offsets_of(receive_bytes, receive_offsets);
-  std::vector<unsigned char> send(total_send);
-  for (int r = 0; r < ranks; ++r) {
-    if (!outgoing[r].empty())
-      std::memcpy(send.data() + send_offsets[r], outgoing[r].data(), send_bytes[r]);
-  }
-  std::vector<T> received(total_receive / sizeof(T));
-  check(
-      MPI_Alltoallv(send.data(), send_bytes.data(), send_offsets.data(), MPI_BYTE, received.data(),
-                    receive_bytes.data(), receive_offsets.data(), MPI_BYTE, communicator),
-      "MPI_Alltoallv");
-  return received;
-}
-
 // Every rank's `local`, in rank order, on rank 0 (empty elsewhere).
 template <class T>
 std::vector<T> gather_on_root(MPI_Comm communicator, int ranks, const std::vector<T>& local) {
@@ -135,6 +113,21 @@ void append(ParticleState& state, const PackedParticle& p, bool verlet) {
   }
 }
 
+// A message block to one rank: kMessageParts counts (migrants, halo copies, springs), then the
+// records in that order.
+constexpr int kMessageParts = 3;
+
+std::size_t message_bytes(const std::uint64_t* counts) {
+  return (counts[0] + counts[1]) * sizeof(PackedParticle) + counts[2] * sizeof(PackedSprings);
+}
+
+template <class T>
+unsigned char* copy_out(unsigned char* block, const std::vector<T>& records) {
+  if (records.empty()) return block;
+  std::memcpy(block, records.data(), records.size() * sizeof(T));
+  return block + records.size() * sizeof(T);
+}
+
 // What a particle weighs in the balance: a fluid particle walks its neighbours in every pass; most
 // wall particles have no fluid near and skip the walk.
 std::uint64_t cost_of(std::uint32_t kind) {
@@ -142,6 +135,22 @@ std::uint64_t cost_of(std::uint32_t kind) {
 }
 
 }  // namespace
+
+// An exchange between begin_exchange and finish_exchange: what stays, the blocks sent and
+// received, and the two requests (counts, then blocks).
+struct MpiRankExchange::PendingExchange {
+  bool verlet = false;
+  MemberSprings springs;
+  ParticleState kept;                      // this rank's particles that stay
+  std::vector<PackedParticle> own_copies;  // migrants sent off that stay here as halo
+  std::vector<std::uint64_t> send_counts, receive_counts;
+  std::vector<int> send_bytes, send_offsets, receive_bytes, receive_offsets;
+  std::vector<unsigned char> send, receive;
+  MPI_Request counts_request = MPI_REQUEST_NULL;
+  MPI_Request blocks_request = MPI_REQUEST_NULL;
+  bool blocks_posted = false;
+  bool whole = false;  // begun and finished by exchange(), with nothing in between
+};
 
 MpiRankExchange::MpiRankExchange(MPI_Comm communicator, const CellGrid& grid, double halo_width)
     : communicator_(communicator), halo_width_(halo_width) {
@@ -154,6 +163,8 @@ MpiRankExchange::MpiRankExchange(MPI_Comm communicator, const CellGrid& grid, do
   check(MPI_Comm_free(&host), "MPI_Comm_free");
   decomposition_ = SlabDecomposition(grid, SlabDecomposition::longest_axis(grid), rank_count_);
 }
+
+MpiRankExchange::~MpiRankExchange() = default;
 
 std::vector<std::uint64_t> MpiRankExchange::local_layer_costs(
     const ParticleState& state, const std::vector<std::uint8_t>& counted) const {
@@ -205,7 +216,8 @@ std::string MpiRankExchange::describe() {
        << " body particles); halo "
        << static_cast<std::uint64_t>(exchanges > 0 ? counts[2] / (exchanges * rank_count_) : 0.0)
        << " particles per rank and step; exchanges " << std::setprecision(3) << slowest
-       << " s on the slowest rank";
+       << " s on the slowest rank (" << overlapped_exchanges_ << " of " << exchanges_
+       << " overlapped with computation)";
   return text.str();
 }
 
@@ -235,66 +247,171 @@ void MpiRankExchange::rebalance_if_uneven(const ParticleState& state,
   ++rebalance_count_;
 }
 
-void MpiRankExchange::exchange(ParticleState& state, std::vector<std::uint8_t>& halo,
-                               const std::vector<std::uint8_t>& drop, MemberSprings springs) {
+void MpiRankExchange::begin_exchange(const ParticleState& state,
+                                     const std::vector<std::uint8_t>& halo,
+                                     const std::vector<std::uint8_t>& drop, MemberSprings springs) {
+  if (pending_) throw std::logic_error("begin_exchange: the last exchange was not finished");
   const double start = MPI_Wtime();
-  const bool verlet = !state.previous_velocity.empty();
+  pending_ = std::make_unique<PendingExchange>();
+  PendingExchange& pending = *pending_;
+  pending.verlet = !state.previous_velocity.empty();
+  pending.springs = springs;
   // 1. This rank's particles: not last step's halo, not flagged.
   std::vector<std::uint8_t> owned(state.size());
   for (std::size_t i = 0; i < state.size(); ++i) owned[i] = halo[i] == 0 && drop[i] == 0;
   rebalance_if_uneven(state, owned);
 
-  // 2. Migrants to their owners, with their springs.
-  std::vector<std::vector<PackedParticle>> migrants(rank_count_);
+  // 2. Every particle's new owner and the ranks whose halo it falls in, from the (new) cuts that
+  // every rank knows: one round of messages carries the migrants, their springs and the halo
+  // copies, a migrant's included (its sender sends them, also to itself when its old slab keeps
+  // it as halo).
+  std::vector<std::vector<PackedParticle>> migrants(rank_count_), copies(rank_count_);
   std::vector<std::vector<PackedSprings>> migrant_springs(rank_count_);
-  ParticleState kept;
+  std::vector<PackedParticle> own_copies;
   for (std::size_t i = 0; i < state.size(); ++i) {
     if (!owned[i]) continue;
-    const int owner = decomposition_.owner_of(decomposition_.coordinate(state.position[i]));
+    const double x = decomposition_.coordinate(state.position[i]);
+    const int owner = decomposition_.owner_of(x);
+    const PackedParticle packed = pack(state, i);
     if (owner == rank_) {
-      append(kept, pack(state, i), verlet);
-      continue;
+      append(pending.kept, packed, pending.verlet);
+    } else {
+      migrants[owner].push_back(packed);
+      const std::uint32_t member = state.id[i] - springs.first_member_id;
+      if (springs.records && particle_type(state.kind[i]) == ParticleType::body &&
+          member < springs.member_count) {
+        PackedSprings packed_springs{member, {}};
+        std::memcpy(packed_springs.records,
+                    springs.records + std::size_t{member} * kContactCapacity,
+                    sizeof(packed_springs.records));
+        migrant_springs[owner].push_back(packed_springs);
+      }
     }
-    migrants[owner].push_back(pack(state, i));
-    const std::uint32_t member = state.id[i] - springs.first_member_id;
-    if (springs.records && particle_type(state.kind[i]) == ParticleType::body &&
-        member < springs.member_count) {
-      PackedSprings packed{member, {}};
-      std::memcpy(packed.records, springs.records + std::size_t{member} * kContactCapacity,
-                  sizeof(packed.records));
-      migrant_springs[owner].push_back(packed);
-    }
-  }
-  for (const PackedParticle& p : all_to_all(communicator_, migrants)) {
-    append(kept, p, verlet);
-    ++migrants_received_;
-    if (particle_type(p.kind) == ParticleType::body) ++body_migrants_received_;
-  }
-  for (const PackedSprings& packed : all_to_all(communicator_, migrant_springs)) {
-    std::memcpy(springs.records + std::size_t{packed.member} * kContactCapacity, packed.records,
-                sizeof(packed.records));
-  }
-
-  // 3. The halo: copies of this rank's particles near its slab's boundaries for every rank whose
-  // slab they are within halo_width_ of.
-  std::vector<std::vector<PackedParticle>> copies(rank_count_);
-  for (std::size_t i = 0; i < kept.size(); ++i) {
-    const double x = decomposition_.coordinate(kept.position[i]);
-    if (!decomposition_.near_boundary(rank_, x, halo_width_)) continue;
+    if (!decomposition_.near_boundary(owner, x, halo_width_)) continue;
     for (int r = 0; r < rank_count_; ++r) {
-      if (r != rank_ && decomposition_.within(r, x, halo_width_))
-        copies[r].push_back(pack(kept, i));
+      if (r == owner || !decomposition_.within(r, x, halo_width_)) continue;
+      if (r == rank_) {
+        own_copies.push_back(packed);
+      } else {
+        copies[r].push_back(packed);
+      }
+    }
+  }
+  pending.own_copies = std::move(own_copies);
+
+  // 3. One block per destination: its three counts, then the migrants, the halo copies and the
+  // springs. The counts go first (MPI_Ialltoall); the blocks follow once they are known.
+  pending.send_counts.assign(static_cast<std::size_t>(rank_count_) * kMessageParts, 0);
+  pending.send_bytes.assign(rank_count_, 0);
+  for (int r = 0; r < rank_count_; ++r) {
+    std::uint64_t* counts = pending.send_counts.data() + std::size_t(r) * kMessageParts;
+    counts[0] = migrants[r].size();
+    counts[1] = copies[r].size();
+    counts[2] = migrant_springs[r].size();
+    pending.send_bytes[r] = to_int(message_bytes(counts));
+  }
+  const std::size_t total_send = offsets_of(pending.send_bytes, pending.send_offsets);
+  pending.send.resize(total_send);
+  for (int r = 0; r < rank_count_; ++r) {
+    unsigned char* block = pending.send.data() + pending.send_offsets[r];
+    block = copy_out(block, migrants[r]);
+    block = copy_out(block, copies[r]);
+    copy_out(block, migrant_springs[r]);
+  }
+  pending.receive_counts.assign(pending.send_counts.size(), 0);
+  check(MPI_Ialltoall(pending.send_counts.data(), kMessageParts, MPI_UINT64_T,
+                      pending.receive_counts.data(), kMessageParts, MPI_UINT64_T, communicator_,
+                      &pending.counts_request),
+        "MPI_Ialltoall");
+  exchange_seconds_ += MPI_Wtime() - start;
+}
+
+void MpiRankExchange::post_blocks() {
+  PendingExchange& pending = *pending_;
+  pending.receive_bytes.assign(rank_count_, 0);
+  for (int r = 0; r < rank_count_; ++r)
+    pending.receive_bytes[r] =
+        to_int(message_bytes(pending.receive_counts.data() + std::size_t(r) * kMessageParts));
+  const std::size_t total_receive = offsets_of(pending.receive_bytes, pending.receive_offsets);
+  pending.receive.resize(total_receive);
+  check(MPI_Ialltoallv(pending.send.data(), pending.send_bytes.data(), pending.send_offsets.data(),
+                       MPI_BYTE, pending.receive.data(), pending.receive_bytes.data(),
+                       pending.receive_offsets.data(), MPI_BYTE, communicator_,
+                       &pending.blocks_request),
+        "MPI_Ialltoallv");
+  pending.blocks_posted = true;
+}
+
+void MpiRankExchange::progress_exchange() {
+  if (!pending_) return;
+  const double start = MPI_Wtime();
+  PendingExchange& pending = *pending_;
+  int done = 0;
+  if (!pending.blocks_posted) {
+    check(MPI_Test(&pending.counts_request, &done, MPI_STATUS_IGNORE), "MPI_Test");
+    if (done) post_blocks();
+  } else {
+    check(MPI_Test(&pending.blocks_request, &done, MPI_STATUS_IGNORE), "MPI_Test");
+  }
+  exchange_seconds_ += MPI_Wtime() - start;
+}
+
+void MpiRankExchange::finish_exchange(ParticleState& state, std::vector<std::uint8_t>& halo) {
+  if (!pending_) throw std::logic_error("finish_exchange: no exchange was begun");
+  const double start = MPI_Wtime();
+  PendingExchange& pending = *pending_;
+  if (!pending.blocks_posted) {
+    check(MPI_Wait(&pending.counts_request, MPI_STATUS_IGNORE), "MPI_Wait");
+    post_blocks();
+  }
+  check(MPI_Wait(&pending.blocks_request, MPI_STATUS_IGNORE), "MPI_Wait");
+  // What stays, the migrants received (in rank order), then the halo: this rank's own copies
+  // and those received.
+  ParticleState kept = std::move(pending.kept);
+  std::vector<PackedParticle> received_copies = std::move(pending.own_copies);
+  for (int r = 0; r < rank_count_; ++r) {
+    const std::uint64_t* counts = pending.receive_counts.data() + std::size_t(r) * kMessageParts;
+    const unsigned char* block = pending.receive.data() + pending.receive_offsets[r];
+    for (std::uint64_t k = 0; k < counts[0]; ++k, block += sizeof(PackedParticle)) {
+      PackedParticle p;
+      std::memcpy(&p, block, sizeof(p));
+      append(kept, p, pending.verlet);
+      ++migrants_received_;
+      if (particle_type(p.kind) == ParticleType::body) ++body_migrants_received_;
+    }
+    for (std::uint64_t k = 0; k < counts[1]; ++k, block += sizeof(PackedParticle)) {
+      PackedParticle p;
+      std::memcpy(&p, block, sizeof(p));
+      received_copies.push_back(p);
+    }
+    for (std::uint64_t k = 0; k < counts[2]; ++k, block += sizeof(PackedSprings)) {
+      PackedSprings packed;
+      std::memcpy(&packed, block, sizeof(packed));
+      std::memcpy(pending.springs.records + std::size_t{packed.member} * kContactCapacity,
+                  packed.records, sizeof(packed.records));
     }
   }
   const std::size_t owned_count = kept.size();
-  const std::vector<PackedParticle> halo_copies = all_to_all(communicator_, copies);
-  for (const PackedParticle& p : halo_copies) append(kept, p, verlet);
-  halo_received_ += halo_copies.size();
+  for (const PackedParticle& p : received_copies) append(kept, p, pending.verlet);
+  halo_received_ += received_copies.size();
   ++exchanges_;
+  if (!pending.whole) ++overlapped_exchanges_;
   halo.assign(kept.size(), 1);
   std::fill(halo.begin(), halo.begin() + static_cast<std::ptrdiff_t>(owned_count), std::uint8_t{0});
   state = std::move(kept);
+  pending_.reset();
   exchange_seconds_ += MPI_Wtime() - start;
+}
+
+void MpiRankExchange::exchange(ParticleState& state, std::vector<std::uint8_t>& halo,
+                               const std::vector<std::uint8_t>& drop, MemberSprings springs) {
+  begin_exchange(state, halo, drop, springs);
+  pending_->whole = true;
+  finish_exchange(state, halo);
+}
+
+bool MpiRankExchange::near_part(const Vector3d& position, double width) const {
+  return decomposition_.within(rank_, decomposition_.coordinate(position), width);
 }
 
 ExchangeInterior MpiRankExchange::interior() const {

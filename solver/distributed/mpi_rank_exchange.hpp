@@ -1,13 +1,15 @@
 // RankExchange over MPI (docs/distributed.md): slabs along the longest axis (slab_decomposition),
-// one exchange of migrants and halo per step through MPI_Alltoallv, the sums by MPI_Reduce and
-// MPI_Bcast from rank 0 (the same bits on every rank whatever the reduction algorithm), and
-// frames gathered on rank 0, so that a frame is the same file on any rank count and a restart
-// may use another one.
+// one exchange of migrants and halo per step (one round: MPI_Ialltoall of the counts, then
+// MPI_Ialltoallv of the particles, which may run while the backend computes), the sums by
+// MPI_Reduce and MPI_Bcast from rank 0 (the same bits on every rank whatever the reduction
+// algorithm), and frames gathered on rank 0, so that a frame is the same file on any rank count and
+// a restart may use another one.
 #pragma once
 
 #include <mpi.h>
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -20,6 +22,9 @@ class MpiRankExchange final : public RankExchange {
  public:
   // Over `communicator`, for the neighbour-search grid `grid` and a halo `halo_width` m wide.
   MpiRankExchange(MPI_Comm communicator, const CellGrid& grid, double halo_width);
+  ~MpiRankExchange() override;
+  MpiRankExchange(const MpiRankExchange&) = delete;
+  MpiRankExchange& operator=(const MpiRankExchange&) = delete;
 
   int rank() const override { return rank_; }
   int rank_count() const override { return rank_count_; }
@@ -33,7 +38,12 @@ class MpiRankExchange final : public RankExchange {
   std::string describe() override;
   void exchange(ParticleState& state, std::vector<std::uint8_t>& halo,
                 const std::vector<std::uint8_t>& drop, MemberSprings springs) override;
+  void begin_exchange(const ParticleState& state, const std::vector<std::uint8_t>& halo,
+                      const std::vector<std::uint8_t>& drop, MemberSprings springs) override;
+  void progress_exchange() override;
+  void finish_exchange(ParticleState& state, std::vector<std::uint8_t>& halo) override;
   ExchangeInterior interior() const override;
+  bool near_part(const Vector3d& position, double width) const override;
   void sum(double* values, std::size_t count) override;
   void maximum(double* values, std::size_t count) override;
   void minimum(double* values, std::size_t count) override;
@@ -60,6 +70,11 @@ class MpiRankExchange final : public RankExchange {
                                          const std::vector<std::uint8_t>& counted) const;
   // Every kRebalanceInterval exchanges: cuts again from the particles of `state` with owned[i].
   void rebalance_if_uneven(const ParticleState& state, const std::vector<std::uint8_t>& owned);
+  // Once the counts of a begun exchange have arrived: posts the blocks' MPI_Ialltoallv.
+  void post_blocks();
+
+  struct PendingExchange;
+  std::unique_ptr<PendingExchange> pending_;  // between begin_exchange and finish_exchange
 
   MPI_Comm communicator_;
   int rank_ = 0;
@@ -75,7 +90,8 @@ class MpiRankExchange final : public RankExchange {
   std::uint64_t body_migrants_received_ = 0;
   std::uint64_t halo_received_ = 0;
   std::uint64_t exchanges_ = 0;
-  double exchange_seconds_ = 0.0;  // wall time inside exchange()
+  std::uint64_t overlapped_exchanges_ = 0;  // begun and finished in separate calls
+  double exchange_seconds_ = 0.0;           // wall time inside the exchange calls (not overlapped)
 };
 
 }  // namespace scree::distributed

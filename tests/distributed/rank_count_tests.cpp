@@ -12,6 +12,7 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "solver/app/state_frames.hpp"
@@ -227,6 +228,68 @@ TEST_CASE("a dam break with bodies gives one rank's result on 2 and 3 ranks", "[
   }
 }
 
+namespace {
+
+// The ranks' traffic line ("... (N of M overlapped with computation)") from a run's log: N.
+int overlapped_exchanges(const fs::path& log) {
+  std::ifstream log_file(log);
+  const std::string text((std::istreambuf_iterator<char>(log_file)), {});
+  const auto end = text.rfind(" overlapped with computation)");
+  REQUIRE(end != std::string::npos);
+  const auto of = text.rfind(" of ", end);
+  const auto begin = text.rfind('(', of) + 1;
+  return std::stoi(text.substr(begin, of - begin));
+}
+
+}  // namespace
+
+TEST_CASE("a dam break without bodies overlaps the exchange and gives one rank's result",
+          "[distributed]") {
+  // Without moving bodies the second pass of a symplectic step runs the particles near the cuts
+  // first, hands them to the exchange and computes the rest while the messages travel; Verlet
+  // (one pass, the step bound from every particle) exchanges whole at the step's start. Both
+  // skip the halo's work that no owned particle needs.
+  case_folder();  // the work folder
+  const fs::path water = built_case("tests/distributed/dambreak_water.xml", "water");
+  std::ifstream source(std::string(SCREE_SOURCE_DIR) + "/tests/distributed/dambreak_water.xml");
+  std::string xml((std::istreambuf_iterator<char>(source)), {});
+  const std::string symplectic = "StepAlgorithm=\"symplectic\"";
+  xml.replace(xml.find(symplectic), symplectic.size(), "StepAlgorithm=\"verlet\"");
+  const fs::path verlet_xml = work_folder() / "dambreak_water_verlet.xml";
+  std::ofstream(verlet_xml) << xml;
+  const fs::path verlet = work_folder() / "water_verlet";
+  if (!fs::exists(verlet / "parameters.txt")) {
+    run_or_fail(std::string(SCREE_GENCASE_EXECUTABLE) + " " + verlet_xml.string() + " " +
+                verlet.string() + " --no-preview --quiet");
+  }
+  for (const auto& [built, name, steps] :
+       {std::tuple{water, std::string("water"), 600}, {verlet, std::string("verlet"), 300}}) {
+    const std::string limit = "--max-steps " + std::to_string(steps);
+    run_or_fail(solver_command(1, work_folder() / (name + "1"), limit, built));
+    const RunResult one = read_run(work_folder() / (name + "1"));
+    for (int ranks : {2, 3}) {
+      const fs::path output = work_folder() / (name + std::to_string(ranks));
+      const fs::path log = work_folder() / (name + std::to_string(ranks) + ".log");
+      run_or_fail(solver_command(ranks, output, limit, built) + " 2> " + log.string());
+      const RunResult many = read_run(output);
+      INFO(name << " on " << ranks << " ranks");
+      const int overlapped = overlapped_exchanges(log);
+      UNSCOPED_INFO("exchanges overlapped: " << overlapped);
+      // Every exchange but those that may cut again (one in 20) and the first.
+      if (name == "water") CHECK(overlapped > steps * 9 / 10);
+      if (name == "verlet") CHECK(overlapped == 0);
+      REQUIRE(many.index_of_id.size() == one.state.size());
+      CHECK(many.step == one.step);
+      CHECK(totals(many).fluid == totals(one).fluid);
+      for (int axis = 0; axis < 3; ++axis)
+        CHECK(totals(many).momentum[axis] == Approx(totals(one).momentum[axis]).margin(1e-3));
+      const double difference = largest_position_difference(one, many);
+      UNSCOPED_INFO("largest particle position difference " << difference << " m");
+      CHECK(difference < 2e-6);
+    }
+  }
+}
+
 TEST_CASE("the periodic Taylor-Green vortex gives one rank's result on 2 and 3 ranks",
           "[distributed]") {
   // Periodic in x (the split axis) and z: the first and the last slab are neighbours through the
@@ -245,9 +308,11 @@ TEST_CASE("the periodic Taylor-Green vortex gives one rank's result on 2 and 3 r
   };
   for (int ranks : {2, 3}) {
     const fs::path output = work_folder() / ("vortex" + std::to_string(ranks));
-    run_or_fail(solver_command(ranks, output, steps, vortex));
+    const fs::path log = work_folder() / ("vortex" + std::to_string(ranks) + ".log");
+    run_or_fail(solver_command(ranks, output, steps, vortex) + " 2> " + log.string());
     const RunResult many = read_run(output);
     INFO(ranks << " ranks");
+    CHECK(overlapped_exchanges(log) > 100);  // through the periodic boundary too
     REQUIRE(many.index_of_id.size() == one.state.size());
     CHECK(many.step == one.step);
     const double difference = largest_position_difference(one, many, 1.0);

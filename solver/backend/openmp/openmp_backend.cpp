@@ -17,6 +17,7 @@
 #include "solver/backend/backend.hpp"
 #include "solver/backend/openmp/candidate_filter.hpp"
 #include "solver/backend/openmp/openmp_rigid_bodies.hpp"
+#include "solver/backend/openmp/particle_selection.hpp"
 #include "solver/backend/particle_checks.hpp"
 #include "solver/backend/rank_exchange.hpp"
 #include "solver/backend/time_step_choice.hpp"
@@ -56,6 +57,11 @@ struct PassLimits {
   double contact_time_step = 1e300;
 };
 
+// A position's coordinate on `axis` (0, 1, 2: x, y, z).
+double axis_component(const Vector3d& position, int axis) {
+  return axis == 0 ? position.x : axis == 1 ? position.y : position.z;
+}
+
 template <class T>
 void apply_permutation(std::vector<T>& values, const std::vector<std::uint32_t>& permutation,
                        std::size_t kept, std::vector<T>& scratch) {
@@ -88,6 +94,7 @@ class OpenmpBackend final : public Backend {
     }
     drop_.assign(state_.size(), 0);
     halo_.assign(state_.size(), 0);
+    exchanged_ahead_ = false;
   }
 
   void join_ranks(RankExchange& exchange, double reach) override {
@@ -95,6 +102,7 @@ class OpenmpBackend final : public Backend {
     // Per step a particle may move an eighth of the reach (halo_width's motion allowance covers
     // the two passes).
     motion_limit_ = 0.125 * reach;
+    reach_ = reach;
     bodies_.join_ranks(exchange);
   }
 
@@ -150,7 +158,7 @@ class OpenmpBackend final : public Backend {
 
   StepReport step(double time, std::uint64_t step_index) override {
     StepReport report;
-    if (exchange_) {
+    if (exchange_ && !exchanged_ahead_) {
       bodies::BodySystem& system = bodies_.system();
       MemberSprings springs;
       if (bodies_.contacts()) {
@@ -160,7 +168,10 @@ class OpenmpBackend final : public Backend {
       exchange_->exchange(state_, halo_, drop_, springs);
       drop_.assign(state_.size(), 0);
     }
+    exchanged_ahead_ = false;
     sort_by_cell(report);
+    list_rank_groups();
+    checked_ = false;
     FluidModel model = settings_.model;
     model.gravity = gravity_at(settings_, time);
     model.density_diffusion.gravity = model.gravity;
@@ -169,7 +180,7 @@ class OpenmpBackend final : public Backend {
     } else {
       step_verlet(model, time, step_index, report);
     }
-    check_particles(time + report.time_step, report);
+    if (!checked_) check_particles(owned_selection(), time + report.time_step, report);
     if (exchange_) exchange_->combine_report(report);
     return report;
   }
@@ -222,6 +233,14 @@ class OpenmpBackend final : public Backend {
   // fluid-fluid pressure terms get the artificial stress.
   PassLimits compute_rates(const FluidModel& model, float spring_dt = 0.0f, float commit_dt = -1.0f,
                            StepReport* report = nullptr, bool with_shifting = false) {
+    prepare_pass(model, with_shifting);
+    return evaluate_rates(model, ParticleSelection::all(static_cast<std::int64_t>(state_.size())),
+                          spring_dt, commit_dt, report, with_shifting);
+  }
+
+  // What every pass starts with: P / rho^2 per particle, the candidate filter's float copy and,
+  // with contacts, the contact candidates.
+  void prepare_pass(const FluidModel& model, bool with_shifting) {
     const std::size_t count = state_.size();
     pressure_term_.resize(count);
     acceleration_.resize(count);
@@ -235,14 +254,27 @@ class OpenmpBackend final : public Backend {
     }
     local_positions_.refresh(state_.position, state_.velocity, state_.density, pressure_term_,
                              state_.kind, sorted_cell_, settings_.grid);
+    if (bodies_.contacts()) bodies_.count_pass(host_view(), cell_walker());
+  }
 
-    const HostParticleView view{state_.position.data(), state_.velocity.data(),
-                                state_.density.data(),  pressure_term_.data(),
-                                state_.kind.data(),     state_.id.data()};
-    const CellNeighbourWalker walker{settings_.grid, cell_begin_.data()};
+  HostParticleView host_view() const {
+    return {state_.position.data(), state_.velocity.data(), state_.density.data(),
+            pressure_term_.data(),  state_.kind.data(),     state_.id.data()};
+  }
+  CellNeighbourWalker cell_walker() const {
+    return {settings_.grid, cell_begin_.data()};
+  }
+
+  // The pass over `selection` only (prepare_pass must have run since the particles last moved);
+  // the others keep the rates they had.
+  PassLimits evaluate_rates(const FluidModel& model, const ParticleSelection& selection,
+                            float spring_dt, float commit_dt, StepReport* report,
+                            bool with_shifting) {
+    const std::int64_t n = selection.count;
+    const HostParticleView view = host_view();
+    const CellNeighbourWalker walker = cell_walker();
     const bool moving_bodies = bodies_.moving();
     const bool contacts = bodies_.contacts();
-    if (contacts) bodies_.count_pass(view, walker);
     const DemModel dem = bodies_.system().dem_model();
     const float body_particle_mass = model.boundary_particle_mass;
     const bool gamma_is_seven = model.equation_of_state.gamma_is_seven;
@@ -259,7 +291,8 @@ class OpenmpBackend final : public Backend {
 #pragma omp parallel for schedule(dynamic, 256) \
     reduction(max : maximum_force, maximum_viscous_rate) reduction(min : contact_time_step) \
     reduction(+ : overflow)
-      for (std::int64_t i = 0; i < n; ++i) {
+      for (std::int64_t k = 0; k < n; ++k) {
+        const std::int64_t i = selection[k];
         const ParticleType type = particle_type(state_.kind[i]);
         const bool owned = halo_[i] == 0;  // halo particles bound nothing
         ParticleRates rates{{0.0f, 0.0f, 0.0f}, 0.0f, 0.0f, {}};
@@ -352,10 +385,159 @@ class OpenmpBackend final : public Backend {
     require_motion_within_halo(fastest, dt, motion_limit_);
   }
 
+  // On several ranks, after the sort: the owned particles, and the halo split by whether its
+  // first-pass rates are needed. The second pass evaluates owned particles at their half-step
+  // positions; their neighbours lie within one reach of the part (plus half a step's motion,
+  // at most motion_limit_ / 2), and the predictor moved those with first-pass rates that need
+  // neighbours one reach further, all within the halo's 2.25 reaches. Halo particles beyond
+  // reach + 2 motion_limit_ of the part affect no owned result: their pass is skipped.
+  void list_rank_groups() {
+    owned_.clear();
+    first_pass_.clear();
+    far_halo_.clear();
+    if (!exchange_) return;
+    const double first_pass_width = reach_ + 2.0 * motion_limit_;
+    for (std::uint32_t i = 0; i < state_.size(); ++i) {
+      if (halo_[i] == 0) {
+        owned_.push_back(i);
+        first_pass_.push_back(i);
+      } else if (exchange_->near_part(state_.position[i], first_pass_width)) {
+        first_pass_.push_back(i);
+      } else {
+        far_halo_.push_back(i);
+      }
+    }
+  }
+  ParticleSelection owned_selection() const {
+    return exchange_ ? ParticleSelection::listed(owned_)
+                     : ParticleSelection::all(static_cast<std::int64_t>(state_.size()));
+  }
+  ParticleSelection first_pass_selection() const {
+    return exchange_ ? ParticleSelection::listed(first_pass_)
+                     : ParticleSelection::all(static_cast<std::int64_t>(state_.size()));
+  }
+  // Particles whose pass was skipped move with zero rates (they affect no owned result).
+  void clear_rates(const std::vector<std::uint32_t>& indices) {
+    for (const std::uint32_t i : indices) {
+      acceleration_[i] = {0.0f, 0.0f, 0.0f};
+      density_rate_[i] = 0.0f;
+    }
+  }
+
+  // The symplectic corrector (and the shift) for `selection`.
+  void correct(const FluidModel& model, const ParticleSelection& selection, double dt,
+               bool with_shifting) {
+    const float rho0 = model.equation_of_state.reference_density;
+#pragma omp parallel for schedule(static)
+    for (std::int64_t k = 0; k < selection.count; ++k) {
+      const std::int64_t i = selection[k];
+      const ParticleSnapshot end = symplectic_corrector(
+          {start_position_[i], start_velocity_[i], start_density_[i]}, state_.density[i],
+          acceleration_[i], density_rate_[i], dt, is_fluid(state_.kind[i]), rho0);
+      state_.position[i] = end.position;
+      if (with_shifting && is_fluid(state_.kind[i]))
+        state_.position[i] += shifting_displacement(model.shifting, shift_velocity_[i], dt);
+      state_.velocity[i] = end.velocity;
+      state_.density[i] = end.density;
+    }
+  }
+
+  // Whether this step's second half may overlap the next exchange: several ranks, no moving
+  // bodies (their loads need every body particle's second-pass force before any corrector), and
+  // not the exchange that may cut the slabs again (it must see every particle).
+  bool can_overlap_exchange() const {
+    return exchange_ && !bodies_.moving() && !exchange_->interior().everything;
+  }
+
+  // The second pass, the corrector and the checks in two groups, with the next step's exchange
+  // between them (docs/distributed.md, "Overlap"): the owned particles that start the step
+  // within 2 motion_limit_ of the exchange's interior boundaries, or outside the interior, go
+  // first and are handed to begin_exchange; the rest (they end the step inside the interior,
+  // where the exchange leaves them alone) are computed while the messages travel. The next step
+  // then starts without an exchange.
+  void second_half_overlapped(const FluidModel& model, double dt, bool with_shifting,
+                              double check_time, StepReport& report) {
+    const ExchangeInterior interior = exchange_->interior();
+    const double margin = 2.0 * motion_limit_;
+    near_cut_.clear();
+    inside_.clear();
+    for (const std::uint32_t i : owned_) {
+      const double c = axis_component(start_position_[i], interior.axis);
+      (c >= interior.lower + margin && c < interior.upper - margin ? inside_ : near_cut_)
+          .push_back(i);
+    }
+    const auto half_dt = static_cast<float>(0.5 * dt);
+    const ParticleSelection near_cut = ParticleSelection::listed(near_cut_);
+    evaluate_rates(model, near_cut, half_dt, -1.0f, &report, with_shifting);
+    correct(model, near_cut, dt, with_shifting);
+    check_particles(near_cut, check_time, report);
+    ParticleState leaving;
+    leaving.resize(near_cut_.size(), false);
+    std::vector<std::uint8_t> leaving_drop(near_cut_.size(), 0);
+    for (std::size_t k = 0; k < near_cut_.size(); ++k) {
+      const std::uint32_t i = near_cut_[k];
+      leaving.id[k] = state_.id[i];
+      leaving.kind[k] = state_.kind[i];
+      leaving.position[k] = state_.position[i];
+      leaving.velocity[k] = state_.velocity[i];
+      leaving.density[k] = state_.density[i];
+      const Vector3d& p = state_.position[i];
+      const bool finite = std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+      leaving_drop[k] = drop_[i] != 0 || !finite;  // a non-finite one stops the run after the step
+    }
+    exchange_->begin_exchange(leaving, std::vector<std::uint8_t>(near_cut_.size(), 0), leaving_drop,
+                              {});
+    const ParticleSelection inside = ParticleSelection::listed(inside_);
+    const std::int64_t chunk = std::max<std::int64_t>(4096, inside.count / 16);
+    for (std::int64_t begin = 0; begin < inside.count; begin += chunk) {
+      evaluate_rates(model, inside.slice(begin, std::min(inside.count, begin + chunk)), half_dt,
+                     -1.0f, &report, with_shifting);
+      exchange_->progress_exchange();
+    }
+    correct(model, inside, dt, with_shifting);
+    check_particles(inside, check_time, report);
+    for (const std::uint32_t i : inside_) {
+      const double c = axis_component(state_.position[i], interior.axis);
+      if (drop_[i] == 0 && std::isfinite(c) && (c < interior.lower || c >= interior.upper)) {
+        throw std::runtime_error(
+            "a particle moved more than " + std::to_string(margin) +
+            " m in one step, further than the exchange between ranks allows for; lower "
+            "CFLnumber or run on one rank");
+      }
+    }
+    ParticleState incoming;
+    std::vector<std::uint8_t> incoming_halo;
+    exchange_->finish_exchange(incoming, incoming_halo);
+    // The group handed over and the old halo leave at the next sort; what came back joins. A
+    // non-finite particle stayed out of the exchange and stays here, for the final frame.
+    for (std::size_t k = 0; k < near_cut_.size(); ++k) {
+      const std::uint32_t i = near_cut_[k];
+      if (leaving_drop[k] && drop_[i] == 0) continue;
+      halo_[i] = 1;
+      drop_[i] = 1;
+    }
+    for (std::size_t i = 0; i < state_.size(); ++i)
+      if (halo_[i]) drop_[i] = 1;
+    for (std::size_t k = 0; k < incoming.size(); ++k) {
+      state_.id.push_back(incoming.id[k]);
+      state_.kind.push_back(incoming.kind[k]);
+      state_.position.push_back(incoming.position[k]);
+      state_.velocity.push_back(incoming.velocity[k]);
+      state_.density.push_back(incoming.density[k]);
+      halo_.push_back(incoming_halo[k]);
+      drop_.push_back(0);
+    }
+    checked_ = true;
+    exchanged_ahead_ = true;
+  }
+
   void step_symplectic(const FluidModel& model, double time, StepReport& report) {
     const std::size_t count = state_.size();
     const std::int64_t n = static_cast<std::int64_t>(count);
-    const PassLimits limits = combined(compute_rates(model, 0.0f, -1.0f, &report));
+    prepare_pass(model, false);
+    const PassLimits limits =
+        combined(evaluate_rates(model, first_pass_selection(), 0.0f, -1.0f, &report, false));
+    clear_rates(far_halo_);
     double dt = choose_time_step(settings_, limits.fluid, time, report);
     const bool moving_bodies = bodies_.moving();
     const bool contacts = bodies_.contacts();
@@ -396,21 +578,19 @@ class OpenmpBackend final : public Backend {
     // advance the springs.
     const float commit_dt = contacts && substeps == 1 ? static_cast<float>(dt) : -1.0f;
     const bool with_shifting = shifting();
-    compute_rates(model, static_cast<float>(0.5 * dt), commit_dt, &report, with_shifting);
-    if (moving_bodies) {
-      bodies_.sum_loads(body_half, true, contacts && substeps == 1, fluid_loads, contact_loads);
-      if (!contacts) contact_loads.assign(bodies_.body_count(), BodyLoad{});
-    }
-#pragma omp parallel for schedule(static)
-    for (std::int64_t i = 0; i < n; ++i) {
-      const ParticleSnapshot end = symplectic_corrector(
-          {start_position_[i], start_velocity_[i], start_density_[i]}, state_.density[i],
-          acceleration_[i], density_rate_[i], dt, is_fluid(state_.kind[i]), rho0);
-      state_.position[i] = end.position;
-      if (with_shifting && is_fluid(state_.kind[i]))
-        state_.position[i] += shifting_displacement(model.shifting, shift_velocity_[i], dt);
-      state_.velocity[i] = end.velocity;
-      state_.density[i] = end.density;
+    // The second pass and the corrector skip the halo: its copies are replaced at the next
+    // exchange.
+    prepare_pass(model, with_shifting);
+    if (can_overlap_exchange()) {
+      second_half_overlapped(model, dt, with_shifting, time + dt, report);
+    } else {
+      evaluate_rates(model, owned_selection(), static_cast<float>(0.5 * dt), commit_dt, &report,
+                     with_shifting);
+      if (moving_bodies) {
+        bodies_.sum_loads(body_half, true, contacts && substeps == 1, fluid_loads, contact_loads);
+        if (!contacts) contact_loads.assign(bodies_.body_count(), BodyLoad{});
+      }
+      correct(model, owned_selection(), dt, with_shifting);
     }
     if (moving_bodies) {
       std::vector<RigidBodyState> body_end;
@@ -492,17 +672,22 @@ class OpenmpBackend final : public Backend {
 
   void step_verlet(const FluidModel& model, double time, std::uint64_t step_index,
                    StepReport& report) {
-    const std::int64_t n = static_cast<std::int64_t>(state_.size());
     const bool with_shifting = shifting();
+    // The halo's rates and update are not needed: its copies are replaced at the next exchange.
+    prepare_pass(model, with_shifting);
+    const ParticleSelection owned = owned_selection();
     const double dt = choose_time_step(
-        settings_, combined(compute_rates(model, 0.0f, -1.0f, nullptr, with_shifting)).fluid, time,
+        settings_,
+        combined(evaluate_rates(model, owned, 0.0f, -1.0f, nullptr, with_shifting)).fluid, time,
         report);
     check_motion_within_halo(dt);
     const float rho0 = model.equation_of_state.reference_density;
     const bool decoupling =
         (step_index + 1) % static_cast<std::uint64_t>(settings_.verlet_steps) == 0;
+    const std::int64_t n = owned.count;
 #pragma omp parallel for schedule(static)
-    for (std::int64_t i = 0; i < n; ++i) {
+    for (std::int64_t k = 0; k < n; ++k) {
+      const std::int64_t i = owned[k];
       const ParticleSnapshot current{state_.position[i], state_.velocity[i], state_.density[i]};
       const ParticleSnapshot next = verlet_update(
           current, state_.previous_velocity[i], state_.previous_density[i], acceleration_[i],
@@ -519,13 +704,14 @@ class OpenmpBackend final : public Backend {
 
   // Periodic wrap, then flag particles that left the domain or the density range (removed at
   // the next sort) and detect non-finite states (the run stops).
-  void check_particles(double time, StepReport& report) {
+  void check_particles(const ParticleSelection& selection, double time, StepReport& report) {
     const std::int64_t n = static_cast<std::int64_t>(state_.size());
     std::int64_t flagged = 0;
     std::int64_t first_non_finite = n;
     const ParticleLimits limits = make_particle_limits(settings_);
 #pragma omp parallel for schedule(static) reduction(+ : flagged) reduction(min : first_non_finite)
-    for (std::int64_t i = 0; i < n; ++i) {
+    for (std::int64_t k = 0; k < selection.count; ++k) {
+      const std::int64_t i = selection[k];
       if (halo_[i]) continue;  // the owner checks it
       const ParticleStatus status = check_particle(limits, state_.kind[i], state_.position[i],
                                                    state_.velocity[i], state_.density[i]);
@@ -538,6 +724,7 @@ class OpenmpBackend final : public Backend {
     }
     if (first_non_finite < n) {
       const std::int64_t i = first_non_finite;
+      if (report.non_finite) return;  // an earlier group had one
       report.non_finite = true;
       report.non_finite_id = state_.id[i];
       report.non_finite_position = state_.position[i];
@@ -546,8 +733,9 @@ class OpenmpBackend final : public Backend {
       return;
     }
     if (flagged == 0) return;
-    for (std::int64_t i = 0; i < n; ++i) {
-      if (!drop_[i]) continue;
+    for (std::int64_t k = 0; k < selection.count; ++k) {
+      const std::int64_t i = selection[k];
+      if (!drop_[i] || halo_[i]) continue;
       report.lost.push_back(make_lost_particle(state_.id[i], state_.position[i], state_.velocity[i],
                                                state_.density[i], time, drop_[i]));
     }
@@ -560,6 +748,12 @@ class OpenmpBackend final : public Backend {
   std::vector<std::uint8_t> halo_;    // 1: a copy of another rank's particle (several ranks)
   RankExchange* exchange_ = nullptr;  // several ranks (rank_exchange.hpp)
   double motion_limit_ = 0.0;         // m per step a particle may move (several ranks)
+  double reach_ = 0.0;                // interaction radius m (several ranks)
+  // Several ranks: this step's owned particles, first-pass list (owned and the halo near the
+  // part), the rest of the halo, and the two groups of an overlapped second pass.
+  std::vector<std::uint32_t> owned_, first_pass_, far_halo_, near_cut_, inside_;
+  bool exchanged_ahead_ = false;  // the last step's end made this step's exchange
+  bool checked_ = false;          // this step's checks are done
   std::vector<std::uint8_t> cell_has_fluid_;
   std::vector<float> pressure_term_;  // P / rho^2 per particle, for the momentum equation
   std::vector<Vector3f> acceleration_;
