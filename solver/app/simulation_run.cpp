@@ -234,22 +234,50 @@ RunResult run_simulation(const RunOptions& options, std::ostream& main_log) {
   RunSummary summary;
   summary.case_directory = options.case_directory;
   const auto existing_frames = list_frames(frames_folder);
+  bool state_is_share = false;  // this rank's share of the particles, not all of them
   if (options.restart) {
     bool loaded = false;
     for (const auto& [index, path] : existing_frames) {
+      std::string failure;
+      double time = 0.0;
+      std::uint64_t step = 0;
+      bool share = false;
       try {
-        const io::Frame frame = io::read_frame(path.string());
-        state = state_from_frame(frame);
+        // On several ranks each reads some of the parts of a frame in parts (part k on rank
+        // k mod ranks), so that no rank holds the whole frame; a frame in one file is read by all.
+        io::Frame frame =
+            exchange ? io::read_frame_file(path.string()) : io::read_frame(path.string());
+        std::vector<std::uint64_t> parts;
+        if (exchange && io::is_frame_manifest(frame)) {
+          share = true;
+          const std::uint64_t part_count = io::frame_part_count(frame, path.string());
+          for (std::uint64_t part = static_cast<std::uint64_t>(exchange->rank()); part < part_count;
+               part += static_cast<std::uint64_t>(exchange->rank_count()))
+            parts.push_back(part);
+          frame = io::merge_selected_frame_parts(frame, path.string(), parts);
+        }
+        state = share && parts.empty() ? ParticleState{} : state_from_frame(frame);
         if (with_bodies) bodies::read_body_fields(frame, path.string(), body_system);
         counters = get_counters(frame);
-        loaded = true;
-        summary.restarted_from_frame = static_cast<std::int64_t>(index);
-        log << "restart: continuing from " << path.string() << " (t = " << frame.time << " s, step "
-            << frame.step << ")\n";
-        break;
+        time = frame.time;
+        step = frame.step;
       } catch (const std::exception& damaged) {
-        log << "restart: skipping " << path.string() << ": " << damaged.what() << "\n";
+        failure = damaged.what();
       }
+      // A frame counts when every rank read its share.
+      double complete = failure.empty() ? 1.0 : 0.0;
+      if (exchange) exchange->minimum(&complete, 1);
+      if (complete == 0.0) {
+        log << "restart: skipping " << path.string() << ": "
+            << (failure.empty() ? "another rank could not read its parts" : failure) << "\n";
+        continue;
+      }
+      loaded = true;
+      state_is_share = share;
+      summary.restarted_from_frame = static_cast<std::int64_t>(index);
+      log << "restart: continuing from " << path.string() << " (t = " << time << " s, step " << step
+          << ")\n";
+      break;
     }
     if (!loaded) {
       throw std::runtime_error("--restart: no complete frame in '" + frames_folder.string() +
@@ -276,7 +304,7 @@ RunResult run_simulation(const RunOptions& options, std::ostream& main_log) {
   std::unique_ptr<Backend> backend = make_backend(options.backend, settings);
   if (exchange) {
     backend->join_ranks(*exchange, std::max(support, contact_reach));
-    state = exchange->select_part(state);
+    state = state_is_share ? exchange->select_share(state) : exchange->select_part(state);
     log << "ranks: " << exchange->describe() << "\n";
   }
   backend->load_bodies(body_system);

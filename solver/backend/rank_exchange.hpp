@@ -53,6 +53,11 @@ class RankExchange {
   // From the whole set of particles (every rank reads the same case or frame): divides the domain
   // by cost and returns the particles of this rank's part.
   virtual ParticleState select_part(const ParticleState& all) = 0;
+  // The same from a share of the particles (every rank a different share, together all of them,
+  // each once; a share may be empty): divides the domain by the cost of all and sends every
+  // particle to its owner, so that no rank needs to hold them all (a restart from a frame in
+  // parts: each rank reads some of the parts). Collective.
+  virtual ParticleState select_share(const ParticleState& share) = 0;
   // The division and the traffic so far for the log (collective: every rank calls it), e.g.
   // "3 ranks, slabs along x cut at 0.25, 0.61 m; 2 rebalances; 1200 particles changed rank
   // (40 body particles); halo 2100 particles per rank and step; exchanges 1.2 s on the slowest

@@ -198,6 +198,30 @@ ParticleState MpiRankExchange::select_part(const ParticleState& all) {
   return part;
 }
 
+ParticleState MpiRankExchange::select_share(const ParticleState& share) {
+  decomposition_.balance(layer_costs(share, {}));  // the costs of all shares
+  // A rank with an empty share cannot tell whether the run keeps the Verlet fields: ask all.
+  double verlet = share.previous_velocity.empty() ? 0.0 : 1.0;
+  maximum(&verlet, 1);
+  ParticleState part = share;
+  // One exchange sends every particle to its owner (the halo it also builds is left out; the
+  // first step's exchange makes it); the run's traffic counts start after it.
+  const std::uint64_t counts[4] = {migrants_received_, body_migrants_received_, halo_received_,
+                                   exchanges_};
+  const double seconds = exchange_seconds_;
+  std::vector<std::uint8_t> halo(part.size(), 0), drop(part.size(), 0);
+  with_previous_ = verlet > 0.0;
+  exchange(part, halo, drop, {});
+  with_previous_ = false;
+  migrants_received_ = counts[0];
+  body_migrants_received_ = counts[1];
+  halo_received_ = counts[2];
+  exchanges_ = counts[3];
+  exchange_seconds_ = seconds;
+  steps_since_rebalance_ = 0;
+  return without_flagged(part, halo);
+}
+
 std::string MpiRankExchange::describe() {
   double counts[3] = {static_cast<double>(migrants_received_),
                       static_cast<double>(body_migrants_received_),
@@ -254,7 +278,7 @@ void MpiRankExchange::begin_exchange(const ParticleState& state,
   const double start = MPI_Wtime();
   pending_ = std::make_unique<PendingExchange>();
   PendingExchange& pending = *pending_;
-  pending.verlet = !state.previous_velocity.empty();
+  pending.verlet = with_previous_ || !state.previous_velocity.empty();
   pending.springs = springs;
   // 1. This rank's particles: not last step's halo, not flagged.
   std::vector<std::uint8_t> owned(state.size());

@@ -34,6 +34,7 @@ class MpiRankExchange final : public RankExchange {
   std::uint64_t rebalance_count() const { return rebalance_count_; }
 
   ParticleState select_part(const ParticleState& all) override;
+  ParticleState select_share(const ParticleState& share) override;
   // Collective: sums the exchange counts over the ranks.
   std::string describe() override;
   void exchange(ParticleState& state, std::vector<std::uint8_t>& halo,
@@ -73,6 +74,7 @@ class MpiRankExchange final : public RankExchange {
   // Once the counts of a begun exchange have arrived: posts the blocks' MPI_Ialltoallv.
   void post_blocks();
 
+  bool with_previous_ = false;  // select_share: the particles carry the Verlet fields
   struct PendingExchange;
   std::unique_ptr<PendingExchange> pending_;  // between begin_exchange and finish_exchange
 

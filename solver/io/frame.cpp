@@ -296,6 +296,13 @@ void write_frame(const std::string& path, const Frame& frame) {
 }
 
 Frame read_frame(const std::string& path) {
+  Frame frame = read_frame_file(path);
+  // A frame written in parts by several ranks (frame_parts.hpp): the parts, merged.
+  if (is_frame_manifest(frame)) return merge_frame_parts(frame, path);
+  return frame;
+}
+
+Frame read_frame_file(const std::string& path) {
   std::ifstream stream(path, std::ios::binary | std::ios::ate);
   if (!stream) throw FrameError("cannot open frame file '" + path + "'");
   const std::streamsize size = stream.tellg();
@@ -304,10 +311,7 @@ Frame read_frame(const std::string& path) {
   if (size > 0 && !stream.read(reinterpret_cast<char*>(bytes.data()), size)) {
     throw FrameError("cannot read frame file '" + path + "'");
   }
-  Frame frame = decode_frame(bytes, path);
-  // A frame written in parts by several ranks (frame_parts.hpp): the parts, merged.
-  if (is_frame_manifest(frame)) return merge_frame_parts(frame, path);
-  return frame;
+  return decode_frame(bytes, path);
 }
 
 std::string frame_file_name(std::uint64_t frame_index) {

@@ -136,7 +136,11 @@ std::vector<std::uint8_t> encode_frame(const Frame& frame);
 Frame decode_frame(const std::vector<std::uint8_t>& bytes, const std::string& source);
 
 void write_frame(const std::string& path, const Frame& frame);  // atomic
+// The frame at `path`; a manifest of a frame in parts (frame_parts.hpp) comes with its parts
+// merged.
 Frame read_frame(const std::string& path);
+// The one file at `path`, decoded: a manifest stays a manifest.
+Frame read_frame_file(const std::string& path);
 
 // "frame_000042.bin"
 std::string frame_file_name(std::uint64_t frame_index);

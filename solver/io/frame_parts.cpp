@@ -94,9 +94,19 @@ bool is_frame_manifest(const Frame& frame) {
   return frame.metadata.count(kPartsKey) != 0;
 }
 
+std::uint64_t frame_part_count(const Frame& manifest, const std::string& frame_path) {
+  return to_count(manifest.metadata_value(kPartsKey), "part count", frame_path);
+}
+
 Frame merge_frame_parts(const Frame& manifest, const std::string& frame_path) {
-  const std::uint64_t parts =
-      to_count(manifest.metadata_value(kPartsKey), "part count", frame_path);
+  std::vector<std::uint64_t> all(frame_part_count(manifest, frame_path));
+  for (std::uint64_t part = 0; part < all.size(); ++part) all[part] = part;
+  return merge_selected_frame_parts(manifest, frame_path, all);
+}
+
+Frame merge_selected_frame_parts(const Frame& manifest, const std::string& frame_path,
+                                 const std::vector<std::uint64_t>& selected) {
+  const std::uint64_t parts = frame_part_count(manifest, frame_path);
   const std::string write_id = manifest.metadata_value(kWriteKey);
   std::istringstream count_list(manifest.metadata_value(kPartCountsKey));
   std::vector<std::uint64_t> counts;
@@ -112,7 +122,12 @@ Frame merge_frame_parts(const Frame& manifest, const std::string& frame_path) {
   merged.metadata.erase(kPartCountsKey);
   merged.fields.clear();
   std::vector<FrameField> particle_fields;
-  for (std::uint64_t part = 0; part < parts; ++part) {
+  bool first_part = true;
+  for (const std::uint64_t part : selected) {
+    if (part >= parts) {
+      throw FrameError("frame file '" + frame_path + "' has " + std::to_string(parts) +
+                       " parts, no part " + std::to_string(part));
+    }
     const std::string path = frame_part_path(frame_path, static_cast<int>(part));
     if (!fs::exists(path)) {
       throw FrameError("frame file '" + frame_path + "': its part '" + path +
@@ -125,15 +140,16 @@ Frame merge_frame_parts(const Frame& manifest, const std::string& frame_path) {
                        std::to_string(manifest.frame_index) + " (write id, step or particle " +
                        "count differ from '" + frame_path + "'): the frame is incomplete");
     }
-    if (part == 0) {
+    if (first_part) {
       for (const FrameField& field : piece.fields) {
         FrameField empty = field;
         empty.bytes.clear();
         particle_fields.push_back(std::move(empty));
       }
+      first_part = false;
     }
     if (piece.fields.size() != particle_fields.size()) {
-      throw FrameError("frame part '" + path + "' has other fields than part 0");
+      throw FrameError("frame part '" + path + "' has other fields than the first part read");
     }
     for (std::size_t f = 0; f < piece.fields.size(); ++f) {
       const FrameField& field = piece.fields[f];
@@ -141,7 +157,7 @@ Frame merge_frame_parts(const Frame& manifest, const std::string& frame_path) {
       if (field.name != target.name || field.type != target.type ||
           field.components != target.components) {
         throw FrameError("frame part '" + path + "' field '" + field.name +
-                         "' differs from part 0's");
+                         "' differs from the first part read");
       }
       target.bytes.insert(target.bytes.end(), field.bytes.begin(), field.bytes.end());
     }

@@ -33,5 +33,11 @@ void write_frame_manifest(const std::string& frame_path, const std::string& writ
 // Whether a decoded frame is a manifest, and the frame it describes (parts read and merged).
 bool is_frame_manifest(const Frame& frame);
 Frame merge_frame_parts(const Frame& manifest, const std::string& frame_path);
+// The parts of the manifest's frame numbered in `parts` (ascending), merged into a frame with the
+// manifest's tables: one rank's share of a frame when each rank reads some of the parts.
+Frame merge_selected_frame_parts(const Frame& manifest, const std::string& frame_path,
+                                 const std::vector<std::uint64_t>& parts);
+// How many parts the manifest's frame has.
+std::uint64_t frame_part_count(const Frame& manifest, const std::string& frame_path);
 
 }  // namespace scree::io

@@ -137,6 +137,50 @@ TEST_CASE("parts, halos and migrants with their springs", "[distributed][mpi]") 
   if (rank == 0) CHECK(gathered[0].partner == 42u);
 }
 
+TEST_CASE("a share of the particles per rank gives the parts of the whole", "[distributed][mpi]") {
+  for (const bool verlet : {false, true}) {
+    MpiRankExchange whole(MPI_COMM_WORLD, line_grid(false), kHaloWidth);
+    MpiRankExchange shared(MPI_COMM_WORLD, line_grid(false), kHaloWidth);
+    const int rank = whole.rank();
+    ParticleState all = line_of_particles();
+    if (verlet) {
+      all.previous_velocity = all.velocity;
+      all.previous_density = all.density;
+    }
+    const ParticleState part = whole.select_part(all);
+    // Rank 0 holds particles 0, 3, 6, ..., rank 1 the ones after them; rank 2 none (as when a
+    // frame has fewer parts than there are ranks).
+    ParticleState share;
+    share.resize(0, verlet);
+    for (std::uint32_t k = 0; k < all.size(); ++k) {
+      if (rank == 2 || static_cast<int>(k % 2) != rank) continue;
+      share.id.push_back(all.id[k]);
+      share.kind.push_back(all.kind[k]);
+      share.position.push_back(all.position[k]);
+      share.velocity.push_back(all.velocity[k]);
+      share.density.push_back(all.density[k]);
+      if (verlet) {
+        share.previous_velocity.push_back(all.previous_velocity[k]);
+        share.previous_density.push_back(all.previous_density[k]);
+      }
+    }
+    const ParticleState selected = shared.select_share(share);
+    for (int r = 1; r < kRanks; ++r)
+      CHECK(shared.decomposition().lower_bound(r) == whole.decomposition().lower_bound(r));
+    const std::vector<std::uint8_t> none(selected.size(), 0);
+    CHECK(ids(selected, none, false) ==
+          ids(part, std::vector<std::uint8_t>(part.size(), 0), false));
+    REQUIRE(selected.previous_velocity.size() == (verlet ? selected.size() : 0));
+    for (std::size_t i = 0; i < selected.size(); ++i) {
+      CHECK(selected.velocity[i].x == static_cast<float>(selected.id[i]));
+      CHECK(selected.density[i] == 1000.0f + static_cast<float>(selected.id[i]));
+      if (verlet) CHECK(selected.previous_density[i] == selected.density[i]);
+    }
+    // The distribution is not the run's traffic.
+    CHECK(shared.describe().find(" 0 particles changed rank") != std::string::npos);
+  }
+}
+
 TEST_CASE("halos reach through a periodic boundary", "[distributed][mpi]") {
   MpiRankExchange exchange(MPI_COMM_WORLD, line_grid(true), kHaloWidth);
   const int rank = exchange.rank();

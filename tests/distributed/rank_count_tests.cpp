@@ -203,9 +203,29 @@ TEST_CASE("a dam break with bodies gives one rank's result on 2 and 3 ranks", "[
   }
 
   // Restart on another rank count: 400 steps on 2 ranks, the next 400 on 3 ranks.
+  // Each of the 3 ranks reads some of the 2-part frame (part k on rank k mod 3: rank 2 none) and
+  // the particles go to their owners. The newest frame lost its part 1: rank 1 cannot read its
+  // share, so every rank skips that frame and they continue from the one before.
   const fs::path restarted = work_folder() / "ranks2then3";
   run_or_fail(solver_command(2, restarted, "--max-steps 400"));
-  run_or_fail(solver_command(3, restarted, "--restart --max-steps 400"));
+  std::vector<fs::path> frames;
+  for (const auto& entry : fs::directory_iterator(restarted / "frames"))
+    if (entry.path().extension() == ".bin") frames.push_back(entry.path());
+  std::sort(frames.begin(), frames.end());
+  REQUIRE(frames.size() >= 2);
+  const fs::path newest = frames.back();
+  const std::uint64_t resume_step = scree::io::read_frame(frames[frames.size() - 2].string()).step;
+  REQUIRE(scree::io::read_frame(newest.string()).step == 400);
+  REQUIRE(fs::remove(scree::io::frame_part_path(newest.string(), 1)));
+  const fs::path restart_log = work_folder() / "ranks2then3.log";
+  run_or_fail(
+      solver_command(3, restarted, "--restart --max-steps " + std::to_string(800 - resume_step)) +
+      " 2> " + restart_log.string());
+  std::ifstream restart_log_file(restart_log);
+  const std::string restart_text((std::istreambuf_iterator<char>(restart_log_file)), {});
+  INFO(restart_text);
+  CHECK(restart_text.find("restart: skipping " + newest.string() +
+                          ": another rank could not read its parts") != std::string::npos);
   const RunResult continued = read_run(restarted);
   CHECK(continued.step == one.step);
   REQUIRE(continued.state.size() == one.state.size());
