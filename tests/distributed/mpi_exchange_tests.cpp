@@ -150,20 +150,10 @@ TEST_CASE("a share of the particles per rank gives the parts of the whole", "[di
     const ParticleState part = whole.select_part(all);
     // Rank 0 holds particles 0, 3, 6, ..., rank 1 the ones after them; rank 2 none (as when a
     // frame has fewer parts than there are ranks).
-    ParticleState share;
-    share.resize(0, verlet);
-    for (std::uint32_t k = 0; k < all.size(); ++k) {
-      if (rank == 2 || static_cast<int>(k % 2) != rank) continue;
-      share.id.push_back(all.id[k]);
-      share.kind.push_back(all.kind[k]);
-      share.position.push_back(all.position[k]);
-      share.velocity.push_back(all.velocity[k]);
-      share.density.push_back(all.density[k]);
-      if (verlet) {
-        share.previous_velocity.push_back(all.previous_velocity[k]);
-        share.previous_density.push_back(all.previous_density[k]);
-      }
-    }
+    std::vector<std::uint8_t> elsewhere(all.size());
+    for (std::uint32_t k = 0; k < all.size(); ++k)
+      elsewhere[k] = rank == 2 || static_cast<int>(k % 2) != rank;
+    const ParticleState share = scree::without_flagged(all, elsewhere);
     const ParticleState selected = shared.select_share(share);
     for (int r = 1; r < kRanks; ++r)
       CHECK(shared.decomposition().lower_bound(r) == whole.decomposition().lower_bound(r));
