@@ -203,15 +203,18 @@ ParticleState MpiRankExchange::select_share(const ParticleState& share) {
   // A rank with an empty share cannot tell whether the run keeps the Verlet fields: ask all.
   double verlet = share.previous_velocity.empty() ? 0.0 : 1.0;
   maximum(&verlet, 1);
-  ParticleState part = share;
   // One exchange sends every particle to its owner (the halo it also builds is left out; the
-  // first step's exchange makes it); the run's traffic counts start after it.
+  // first step's exchange makes it); the run's traffic counts start after it. begin_exchange
+  // copies what it keeps and sends, so the share is not copied first.
   const std::uint64_t counts[4] = {migrants_received_, body_migrants_received_, halo_received_,
                                    exchanges_};
   const double seconds = exchange_seconds_;
-  std::vector<std::uint8_t> halo(part.size(), 0), drop(part.size(), 0);
+  std::vector<std::uint8_t> halo(share.size(), 0);
   with_previous_ = verlet > 0.0;
-  exchange(part, halo, drop, {});
+  begin_exchange(share, halo, std::vector<std::uint8_t>(share.size(), 0), {});
+  pending_->whole = true;
+  ParticleState part;
+  finish_exchange(part, halo);
   with_previous_ = false;
   migrants_received_ = counts[0];
   body_migrants_received_ = counts[1];
@@ -291,7 +294,6 @@ void MpiRankExchange::begin_exchange(const ParticleState& state,
   // it as halo).
   std::vector<std::vector<PackedParticle>> migrants(rank_count_), copies(rank_count_);
   std::vector<std::vector<PackedSprings>> migrant_springs(rank_count_);
-  std::vector<PackedParticle> own_copies;
   for (std::size_t i = 0; i < state.size(); ++i) {
     if (!owned[i]) continue;
     const double x = decomposition_.coordinate(state.position[i]);
@@ -315,13 +317,12 @@ void MpiRankExchange::begin_exchange(const ParticleState& state,
     for (int r = 0; r < rank_count_; ++r) {
       if (r == owner || !decomposition_.within(r, x, halo_width_)) continue;
       if (r == rank_) {
-        own_copies.push_back(packed);
+        pending.own_copies.push_back(packed);
       } else {
         copies[r].push_back(packed);
       }
     }
   }
-  pending.own_copies = std::move(own_copies);
 
   // 3. One block per destination: its three counts, then the migrants, the halo copies and the
   // springs. The counts go first (MPI_Ialltoall); the blocks follow once they are known.

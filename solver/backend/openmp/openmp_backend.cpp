@@ -471,16 +471,12 @@ class OpenmpBackend final : public Backend {
     evaluate_rates(model, near_cut, half_dt, -1.0f, &report, with_shifting);
     correct(model, near_cut, dt, with_shifting);
     check_particles(near_cut, check_time, report);
-    ParticleState leaving;
-    leaving.resize(near_cut_.size(), false);
+    std::vector<std::uint8_t> stays(state_.size(), 1);
+    for (const std::uint32_t i : near_cut_) stays[i] = 0;
+    const ParticleState leaving = without_flagged(state_, stays);  // in near_cut_'s order
     std::vector<std::uint8_t> leaving_drop(near_cut_.size(), 0);
     for (std::size_t k = 0; k < near_cut_.size(); ++k) {
       const std::uint32_t i = near_cut_[k];
-      leaving.id[k] = state_.id[i];
-      leaving.kind[k] = state_.kind[i];
-      leaving.position[k] = state_.position[i];
-      leaving.velocity[k] = state_.velocity[i];
-      leaving.density[k] = state_.density[i];
       const Vector3d& p = state_.position[i];
       const bool finite = std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
       leaving_drop[k] = drop_[i] != 0 || !finite;  // a non-finite one stops the run after the step
