@@ -79,6 +79,15 @@ std::string log_of(const fs::path& output) {
   return std::string((std::istreambuf_iterator<char>(file)), {});
 }
 
+// The ranks' traffic line ("... (N of M overlapped with computation)") of a run's log: N.
+int overlapped_exchanges(const std::string& log) {
+  const auto end = log.rfind(" overlapped with computation)");
+  REQUIRE(end != std::string::npos);
+  const auto of = log.rfind(" of ", end);
+  const auto begin = log.rfind('(', of) + 1;
+  return std::stoi(log.substr(begin, of - begin));
+}
+
 scree::ParticleState last_frame(const fs::path& output, std::uint64_t& step) {
   fs::path last;
   for (const auto& entry : fs::directory_iterator(output / "frames")) {
@@ -125,7 +134,8 @@ TEST_CASE("GPU ranks: a 3D dam break on 2 and 3 ranks gives one rank's result", 
   const fs::path case_directory = case_folder();
   const double dp = scree::io::read_case_directory(case_directory.string()).parameters.dp;
   // 100 steps: five rebalancing exchanges (every particle through the host), the rest with only
-  // the particles near the cuts.
+  // the particles near the cuts, overlapped with the half-step pass of the particles further in
+  // (symplectic, no moving bodies).
   const std::string steps = "--max-steps 100";
   REQUIRE(run(1, work_folder() / "ranks1", steps, case_directory) == 0);
   std::uint64_t step_one = 0;
@@ -134,7 +144,10 @@ TEST_CASE("GPU ranks: a 3D dam break on 2 and 3 ranks gives one rank's result", 
     INFO(ranks << " ranks");
     const fs::path output = work_folder() / ("ranks" + std::to_string(ranks));
     REQUIRE(run(ranks, output, steps, case_directory) == 0);
-    UNSCOPED_INFO(log_of(output));
+    const std::string log = log_of(output);
+    UNSCOPED_INFO(log);
+    // Every exchange but the first and those that may cut again (one in 20).
+    CHECK(overlapped_exchanges(log) > 90);
     std::uint64_t step = 0;
     const scree::ParticleState many = last_frame(output, step);
     CHECK(step == step_one);

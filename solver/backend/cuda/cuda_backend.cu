@@ -95,6 +95,7 @@ class CudaBackend final : public Backend {
                        : count);
     count_ = static_cast<std::uint32_t>(count);
     halo_count_ = 0;
+    exchanged_ahead_ = false;
     if (exchange_) SCREE_CUDA_CHECK(cudaMemset(halo_.data(), 0, halo_.bytes()));
     if (count == 0) return;
     std::vector<float4> packed(count);
@@ -337,20 +338,32 @@ class CudaBackend final : public Backend {
   }
 
   // Before the sort on several ranks (rank_staging.cuh): the particles outside the exchange's
-  // interior to the host, the exchange, its result behind the particles that stay.
+  // interior to the host, the exchange, its result behind the particles that stay. After an
+  // overlapped step (corrector_overlapped) the exchange is done: its result is uploaded.
   void exchange_with_ranks() {
-    const ExchangeInterior interior = exchange_->interior();
     const cuda::StagingScratch scratch{other_position_.data(), other_velocity_density_.data(),
                                        scratch_[1].data(),     scratch_[3].data(),
                                        scratch_[2].data(),     scratch_[0].data(),
                                        other_halo_.data(),     listed_count_.data()};
+    ExchangeInterior interior;
     ParticleState moving;
-    staging_.download_listed(staged_arrays(), count_, interior, scratch, select_scratch_.data(),
-                             select_scratch_.size(), moving);
-    timer_.mark("exchange-download");
-    std::vector<std::uint8_t> halo(moving.size(), 0), drop(moving.size(), 0);
-    exchange_->exchange(moving, halo, drop, {});
-    timer_.mark("exchange-mpi");
+    std::vector<std::uint8_t> halo;
+    if (exchanged_ahead_) {
+      interior = ahead_interior_;
+      staging_.mark_outgoing(staged_arrays(), count_, interior, scratch);
+      std::swap(moving, ahead_incoming_);
+      halo.swap(ahead_halo_);
+      exchanged_ahead_ = false;
+    } else {
+      interior = exchange_->interior();
+      staging_.download_listed(staged_arrays(), count_, interior, scratch, select_scratch_.data(),
+                               select_scratch_.size(), moving);
+      timer_.mark("exchange-download");
+      halo.assign(moving.size(), 0);
+      const std::vector<std::uint8_t> drop(moving.size(), 0);
+      exchange_->exchange(moving, halo, drop, {});
+      timer_.mark("exchange-mpi");
+    }
     // With `everything` the device kept nothing.
     const std::uint32_t offset = interior.everything ? 0 : count_;
     if (interior.everything) count_ = 0;
@@ -506,17 +519,12 @@ class CudaBackend final : public Backend {
           other_position_.data(), other_velocity_density_.data());
       SCREE_CUDA_CHECK_LAUNCH("symplectic_predictor_kernel");
       timer_.mark("predictor");
-      if (shifting) {
-        cuda::corrector_kernel<Kernel, false, true, kTensile><<<blocks, cuda::kBlockSize>>>(
-            view(other_position_, other_velocity_density_), walker, model, kernel, count_, dt,
-            limits_, position_.data(), velocity_density_.data(), flags_.data(), counters_.data());
+      if (can_overlap_exchange()) {
+        corrector_overlapped<kTensile>(model, kernel, walker, dt);
       } else {
-        cuda::corrector_kernel<Kernel, false, false, kTensile><<<blocks, cuda::kBlockSize>>>(
-            view(other_position_, other_velocity_density_), walker, model, kernel, count_, dt,
-            limits_, position_.data(), velocity_density_.data(), flags_.data(), counters_.data());
+        launch_corrector<kTensile>(model, kernel, walker, dt, {});
+        timer_.mark("rates+corrector");
       }
-      SCREE_CUDA_CHECK_LAUNCH("corrector_kernel");
-      timer_.mark("rates+corrector");
     } else {
       const bool decoupling =
           (step_index + 1) % static_cast<std::uint64_t>(settings_.verlet_steps) == 0;
@@ -534,6 +542,87 @@ class CudaBackend final : public Backend {
       SCREE_CUDA_CHECK_LAUNCH("verlet_kernel");
       timer_.mark("verlet");
     }
+  }
+
+  // The half-step pass fused with the corrector (without moving bodies) over `pass`.
+  template <bool kTensile, class Kernel>
+  void launch_corrector(const FluidModel& model, const Kernel& kernel,
+                        const CellNeighbourWalker& walker, double dt, cuda::PassGroup pass) {
+    const unsigned int blocks = cuda::block_count(count_);
+    if (model.shifting.mode != ShiftingMode::none) {
+      cuda::corrector_kernel<Kernel, false, true, kTensile><<<blocks, cuda::kBlockSize>>>(
+          view(other_position_, other_velocity_density_), walker, model, kernel, count_, dt,
+          limits_, position_.data(), velocity_density_.data(), flags_.data(), counters_.data(), {},
+          pass);
+    } else {
+      cuda::corrector_kernel<Kernel, false, false, kTensile><<<blocks, cuda::kBlockSize>>>(
+          view(other_position_, other_velocity_density_), walker, model, kernel, count_, dt,
+          limits_, position_.data(), velocity_density_.data(), flags_.data(), counters_.data(), {},
+          pass);
+    }
+    SCREE_CUDA_CHECK_LAUNCH("corrector_kernel");
+  }
+
+  // Whether this step's half-step pass may overlap the next exchange (as
+  // OpenmpBackend::can_overlap_exchange): several ranks, the symplectic scheme, no moving bodies,
+  // and not the exchange that may cut the slabs again (it must see every particle).
+  bool can_overlap_exchange() const {
+    return exchange_ && !verlet() && !bodies_.moving() && !exchange_->interior().everything;
+  }
+
+  // The half-step pass in two groups with the next step's exchange between them (as
+  // OpenmpBackend::second_half_overlapped; docs/distributed.md, "Overlap"): the owned particles
+  // that start the step within 2 motion_limit_ of the interior's boundaries, or outside it, go
+  // first; those of them that leave the interior are downloaded and handed to begin_exchange; the
+  // GPU then computes the rest (they end the step inside the interior, which the exchange leaves
+  // alone) while the host lets the messages advance. The next step's exchange_with_ranks only
+  // uploads the result.
+  template <bool kTensile, class Kernel>
+  void corrector_overlapped(const FluidModel& model, const Kernel& kernel,
+                            const CellNeighbourWalker& walker, double dt) {
+    const ExchangeInterior interior = exchange_->interior();
+    const double margin = 2.0 * motion_limit_;
+    // Free during the step: the halo's sort target (groups) and the sort arrays (selection).
+    std::uint8_t* group = other_halo_.data();
+    const cuda::StagingScratch scratch{nullptr,
+                                       nullptr,
+                                       nullptr,
+                                       nullptr,
+                                       scratch_[0].data(),
+                                       scratch_[1].data(),
+                                       reinterpret_cast<std::uint8_t*>(scratch_[2].data()),
+                                       listed_count_.data()};
+    cuda::mark_groups_kernel<<<cuda::block_count(count_), cuda::kBlockSize>>>(
+        position_.data(), halo_.data(), count_, interior, margin, group);
+    SCREE_CUDA_CHECK_LAUNCH("mark_groups_kernel");
+    launch_corrector<kTensile>(model, kernel, walker, dt, {group, cuda::kNearCutGroup});
+    timer_.mark("rates+corrector near cuts");
+    ParticleState leaving;
+    staging_.download_leaving_group(staged_arrays(), count_, interior, group, scratch,
+                                    select_scratch_.data(), select_scratch_.size(), leaving);
+    const std::vector<std::uint8_t> none(leaving.size(), 0);
+    exchange_->begin_exchange(leaving, none, none, {});
+    timer_.mark("exchange-download");
+    launch_corrector<kTensile>(model, kernel, walker, dt, {group, cuda::kInsideGroup});
+    for (;;) {
+      const cudaError_t state = cudaStreamQuery(nullptr);
+      if (state == cudaSuccess) break;
+      if (state != cudaErrorNotReady) SCREE_CUDA_CHECK(state);
+      exchange_->progress_exchange();
+    }
+    timer_.mark("rates+corrector");
+    const std::uint32_t escaped =
+        staging_.count_escaped(staged_arrays(), count_, interior, group, listed_count_.data());
+    exchange_->finish_exchange(ahead_incoming_, ahead_halo_);
+    timer_.mark("exchange-mpi");
+    if (escaped > 0) {
+      throw std::runtime_error(
+          "a particle moved more than " + std::to_string(margin) +
+          " m in one step, further than the exchange between ranks allows for; lower "
+          "CFLnumber or run on one rank");
+    }
+    ahead_interior_ = interior;
+    exchanged_ahead_ = true;
   }
 
   // The symplectic step with moving bodies, as OpenmpBackend::step_symplectic: rates and (with
@@ -715,6 +804,12 @@ class CudaBackend final : public Backend {
   DeviceBuffer<std::uint8_t> halo_;  // 1: a copy of another rank's particle
   DeviceBuffer<std::uint8_t> other_halo_, select_scratch_;
   cuda::RankStaging staging_;
+  // An overlapped step made the next step's exchange (corrector_overlapped): its result and the
+  // interior it was made for.
+  bool exchanged_ahead_ = false;
+  ExchangeInterior ahead_interior_;
+  ParticleState ahead_incoming_;
+  std::vector<std::uint8_t> ahead_halo_;
 };
 
 }  // namespace

@@ -34,6 +34,13 @@ namespace scree::cuda {
 // The flag that removes a particle at the next sort (any non-zero status does).
 constexpr std::uint8_t kLeavesDevice = 0xff;
 
+// Whether p lies outside the interior (its coordinate on the interior's axis).
+__device__ __forceinline__ bool outside_interior(const Vector3d& p,
+                                                 const ExchangeInterior& interior) {
+  const double c = interior.axis == 0 ? p.x : (interior.axis == 1 ? p.y : p.z);
+  return !(c >= interior.lower && c < interior.upper);
+}
+
 // Selects (selected[i] = 1, indices[i] = i) the owned, unflagged particles outside the interior
 // (all of them with `everything`) and flags every particle that leaves the device.
 __global__ void mark_outgoing_kernel(const Vector3d* __restrict__ positions,
@@ -45,11 +52,53 @@ __global__ void mark_outgoing_kernel(const Vector3d* __restrict__ positions,
   if (i >= count) return;
   indices[i] = i;
   const Vector3d& p = positions[i];
-  const double c = interior.axis == 0 ? p.x : (interior.axis == 1 ? p.y : p.z);
   const bool owned = halo[i] == 0 && flags[i] == 0;
-  const bool outside = interior.everything || !(c >= interior.lower && c < interior.upper);
+  const bool outside = interior.everything || outside_interior(p, interior);
   selected[i] = owned && outside ? 1 : 0;
   if (!owned || outside) flags[i] = kLeavesDevice;
+}
+
+// An overlapped exchange (cuda_backend.cu, docs/distributed.md "Overlap") splits the half-step
+// pass by the start positions: group 1, the owned particles within `margin` of the interior's
+// boundaries or outside it (computed first, then handed over); group 0, the owned particles
+// further inside (computed while the messages travel); group 2, the halo.
+constexpr std::uint8_t kInsideGroup = 0;
+constexpr std::uint8_t kNearCutGroup = 1;
+constexpr std::uint8_t kHaloGroup = 2;
+__global__ void mark_groups_kernel(const Vector3d* __restrict__ positions,
+                                   const std::uint8_t* __restrict__ halo, std::uint32_t count,
+                                   ExchangeInterior interior, double margin,
+                                   std::uint8_t* __restrict__ group) {
+  const std::uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i >= count) return;
+  const Vector3d& p = positions[i];
+  const double c = interior.axis == 0 ? p.x : (interior.axis == 1 ? p.y : p.z);
+  const bool inside = c >= interior.lower + margin && c < interior.upper - margin;
+  group[i] = halo[i] ? kHaloGroup : (inside ? kInsideGroup : kNearCutGroup);
+}
+
+// Selects (selected[i] = 1, indices[i] = i) the particles of group `wanted` that end the step
+// unflagged, finite and outside the interior: for the near-cut group those the exchange takes
+// (mark_outgoing_kernel's selection, restricted to the group); for the inside group those that
+// moved further than the margin (none may). `escaped` counts them.
+__global__ void select_leaving_kernel(const Vector3d* __restrict__ positions,
+                                      const std::uint8_t* __restrict__ flags,
+                                      const std::uint8_t* __restrict__ group, std::uint8_t wanted,
+                                      std::uint32_t count, ExchangeInterior interior,
+                                      std::uint8_t* __restrict__ selected,
+                                      std::uint32_t* __restrict__ indices,
+                                      std::uint32_t* __restrict__ escaped) {
+  const std::uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i >= count) return;
+  const Vector3d& p = positions[i];
+  const bool finite = isfinite(p.x) && isfinite(p.y) && isfinite(p.z);
+  const bool leaves =
+      group[i] == wanted && flags[i] == 0 && finite && outside_interior(p, interior);
+  if (selected) {
+    indices[i] = i;
+    selected[i] = leaves ? 1 : 0;
+  }
+  if (leaves && escaped) atomicAdd(escaped, 1u);
 }
 
 // max |v| over the owned particles (the halo-motion check); `maximum` starts at 0.
@@ -69,7 +118,8 @@ __global__ void maximum_owned_speed_kernel(const float4* __restrict__ velocity_d
   if (threadIdx.x == 0) atomic_max_non_negative(maximum, block_speed);
 }
 
-// Page-locked host memory (cudaHostAlloc), grown on demand, never shrunk.
+// Page-locked host memory (cudaHostAlloc), grown on demand, never shrunk; mapped, so that a
+// kernel may write into it (device_pointer) without a device-side staging array.
 template <class T>
 class PinnedBuffer {
  public:
@@ -82,11 +132,17 @@ class PinnedBuffer {
     if (count > capacity_) {
       release();
       void* pointer = nullptr;
-      SCREE_CUDA_CHECK(cudaHostAlloc(&pointer, count * sizeof(T), cudaHostAllocDefault));
+      SCREE_CUDA_CHECK(cudaHostAlloc(&pointer, count * sizeof(T), cudaHostAllocMapped));
       data_ = static_cast<T*>(pointer);
       capacity_ = count;
     }
     return data_;
+  }
+  // The device's address of the buffer (after reserve).
+  T* device_pointer() const {
+    void* pointer = nullptr;
+    SCREE_CUDA_CHECK(cudaHostGetDevicePointer(&pointer, data_, 0));
+    return static_cast<T*>(pointer);
   }
 
  private:
@@ -175,6 +231,71 @@ class RankStaging {
     }
   }
 
+  // An overlapped exchange (symplectic), after the near-cut group's half-step pass: the group's
+  // particles that leave the device, as download_listed would list them at the next step's start
+  // (index order), gathered straight into mapped pinned memory: the device's spare arrays hold
+  // the half state that the inside group's pass still reads.
+  void download_leaving_group(const StagedArrays& arrays, std::uint32_t count,
+                              const ExchangeInterior& interior, const std::uint8_t* group,
+                              const StagingScratch& scratch, void* select_scratch,
+                              std::size_t select_scratch_bytes, ParticleState& outgoing) {
+    outgoing.resize(0, false);
+    if (count == 0) return;
+    select_leaving_kernel<<<block_count(count), kBlockSize>>>(
+        arrays.positions, arrays.flags, group, kNearCutGroup, count, interior, scratch.selected,
+        scratch.indices, nullptr);
+    SCREE_CUDA_CHECK_LAUNCH("select_leaving_kernel");
+    SCREE_CUDA_CHECK(cub::DeviceSelect::Flagged(select_scratch, select_scratch_bytes,
+                                                scratch.indices, scratch.selected, scratch.list,
+                                                scratch.listed_count, static_cast<int>(count)));
+    std::uint32_t listed = 0;
+    SCREE_CUDA_CHECK(
+        cudaMemcpy(&listed, scratch.listed_count, sizeof(listed), cudaMemcpyDeviceToHost));
+    outgoing.resize(listed, false);
+    if (listed == 0) return;
+    Vector3d* positions = leaving_positions_.reserve(listed);
+    float4* packed = leaving_packed_.reserve(listed);
+    std::uint32_t* kinds = leaving_kinds_.reserve(listed);
+    std::uint32_t* ids = leaving_ids_.reserve(listed);
+    reorder_kernel<<<block_count(listed), kBlockSize>>>(
+        scratch.list, listed, arrays.positions, arrays.velocity_density, arrays.kinds, arrays.ids,
+        leaving_positions_.device_pointer(), leaving_packed_.device_pointer(),
+        leaving_kinds_.device_pointer(), leaving_ids_.device_pointer());
+    SCREE_CUDA_CHECK_LAUNCH("reorder_kernel");
+    SCREE_CUDA_CHECK(cudaStreamSynchronize(0));
+    std::copy(positions, positions + listed, outgoing.position.begin());
+    std::copy(kinds, kinds + listed, outgoing.kind.begin());
+    std::copy(ids, ids + listed, outgoing.id.begin());
+    unpack(packed, listed, outgoing.velocity, outgoing.density);
+  }
+
+  // After the inside group's pass: how many of its particles left the interior (none may: the
+  // exchange handed over before they moved did not take them).
+  std::uint32_t count_escaped(const StagedArrays& arrays, std::uint32_t count,
+                              const ExchangeInterior& interior, const std::uint8_t* group,
+                              std::uint32_t* counter) {
+    if (count == 0) return 0;
+    SCREE_CUDA_CHECK(cudaMemsetAsync(counter, 0, sizeof(std::uint32_t)));
+    select_leaving_kernel<<<block_count(count), kBlockSize>>>(arrays.positions, arrays.flags, group,
+                                                              kInsideGroup, count, interior,
+                                                              nullptr, nullptr, counter);
+    SCREE_CUDA_CHECK_LAUNCH("select_leaving_kernel");
+    std::uint32_t escaped = 0;
+    SCREE_CUDA_CHECK(cudaMemcpy(&escaped, counter, sizeof(escaped), cudaMemcpyDeviceToHost));
+    return escaped;
+  }
+
+  // Step 1 alone, at the start of the step after an overlapped exchange: the particles that
+  // download_leaving_group handed over and the old halo are flagged to leave at the sort.
+  void mark_outgoing(const StagedArrays& arrays, std::uint32_t count,
+                     const ExchangeInterior& interior, const StagingScratch& scratch) {
+    if (count == 0) return;
+    mark_outgoing_kernel<<<block_count(count), kBlockSize>>>(arrays.positions, arrays.halo, count,
+                                                             interior, arrays.flags,
+                                                             scratch.selected, scratch.indices);
+    SCREE_CUDA_CHECK_LAUNCH("mark_outgoing_kernel");
+  }
+
   // Step 4: `incoming` (halo[k] = 1 for the halo copies) into entries [offset, offset + size).
   void upload(const ParticleState& incoming, const std::vector<std::uint8_t>& halo,
               std::uint32_t offset, const StagedArrays& arrays) {
@@ -243,6 +364,10 @@ class RankStaging {
 
   PinnedBuffer<unsigned char> bytes_;  // the staging area of every copy
   PinnedBuffer<float4> packed_;        // velocity and density packed as on the device
+  // What download_leaving_group's gather writes.
+  PinnedBuffer<Vector3d> leaving_positions_;
+  PinnedBuffer<float4> leaving_packed_;
+  PinnedBuffer<std::uint32_t> leaving_kinds_, leaving_ids_;
   DeviceBuffer<float> maximum_;
 };
 

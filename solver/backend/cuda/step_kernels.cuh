@@ -196,26 +196,37 @@ struct BodyCoupling {
   float body_particle_mass = 0.0f;
 };
 
+// The particles one launch of the half-step pass covers: all, or those with group[a] == wanted
+// (an overlapped exchange on several ranks runs the pass in two groups, cuda_backend.cu).
+struct PassGroup {
+  const std::uint8_t* __restrict__ group = nullptr;
+  std::uint8_t wanted = 0;
+  __device__ __forceinline__ bool contains(std::uint32_t a) const {
+    return group == nullptr || group[a] == wanted;
+  }
+};
+
 // Interaction pass at the half step fused with the corrector and the particle checks: thread a
 // reads the half-step state of its neighbours and writes only its own end state into the start
 // buffer, which no other thread reads in this pass. With moving bodies (kBodies), a body
 // particle leaves its fluid force per member instead and is checked where its body places it.
 // With kShifting a fluid particle's end position gets its shift (shifting.hpp; |u| at the half
-// step, as OpenmpBackend::step_symplectic). kTensile as in rates_kernel.
+// step, as OpenmpBackend::step_symplectic). kTensile as in rates_kernel. The halo is skipped: its
+// copies leave at the next exchange, their owners advance them.
 template <class Kernel, bool kBodies = false, bool kShifting = false, bool kTensile = false>
 __global__ void __launch_bounds__(kBlockSize)
     corrector_kernel(DeviceParticleView half_particles, CellNeighbourWalker walker,
                      FluidModel model, Kernel kernel, std::uint32_t count, double dt,
                      ParticleLimits limits, Vector3d* __restrict__ positions,
                      float4* __restrict__ velocity_density, std::uint8_t* __restrict__ flags,
-                     StepCounters* counters, BodyCoupling coupling = {}) {
+                     StepCounters* counters, BodyCoupling coupling = {}, PassGroup pass = {}) {
   __shared__ KeptPairStorage<kBlockSize> kept;
   const std::uint32_t a = blockIdx.x * blockDim.x + threadIdx.x;
-  // Every thread walks (those past the last particle nothing): the warps vote in the walk.
+  const bool active = a < count && !half_particles.in_halo(a) && pass.contains(a);
+  // Every thread walks (the inactive ones nothing): the warps vote in the walk.
   const ParticleRates rates = compute_fluid_rates_compacted<kShifting, kTensile>(
-      a < count ? a : 0u, a < count, half_particles, walker, model, kernel,
-      kept.column(threadIdx.x));
-  if (a >= count) return;
+      a < count ? a : 0u, active, half_particles, walker, model, kernel, kept.column(threadIdx.x));
+  if (!active) return;
   const std::uint32_t kind = half_particles.kind(a);
   ParticleSnapshot end = symplectic_corrector(
       load_snapshot(positions, velocity_density, a), half_particles.density(a), rates.acceleration,
@@ -235,10 +246,6 @@ __global__ void __launch_bounds__(kBlockSize)
       store_snapshot(positions, velocity_density, a, end);
       return;
     }
-  }
-  if (half_particles.in_halo(a)) {  // its owner checks (and wraps) it
-    store_snapshot(positions, velocity_density, a, end);
-    return;
   }
   const ParticleStatus status =
       check_particle(limits, kind, end.position, end.velocity, end.density);
