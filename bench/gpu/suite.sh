@@ -6,7 +6,8 @@
 # the GPU validation runs (validation/validate.py --gpu) until SCREE_SUITE_VALIDATION_SECONDS.
 # Each part writes under $OUT as it goes, so a call cut short keeps what finished.
 # Usage (GPU machine, repository root): bench/gpu/suite.sh [build folder]
-# Environment: OUT; SCREE_SUITE_SIDES (buoyancy cube sides, default 12,16,20);
+# Environment: OUT; SCREE_SUITE_TESTS (0: skip the GPU tests, e.g. when run.sh ran them in an
+#   earlier call); SCREE_SUITE_SIDES (buoyancy cube sides, default 12,16,20);
 #   SCREE_SUITE_CASES (validate.py --cases, default the 2D cases, cubes and debris flow);
 #   SCREE_SUITE_VALIDATION_SECONDS (default 240); SCREE_SANITIZER_LIMIT (default 200).
 set -uo pipefail
@@ -24,17 +25,22 @@ start=$(date +%s)
 stamp() { echo "[$(($(date +%s) - start)) s] $*"; }
 
 stamp "tests, racecheck and buoyancy at once"
-(SCREE_BENCH_VALIDATION=0 SCREE_BENCH_DPS=" " SCREE_BENCH_WORK=/tmp/scree-suite-tests \
-  OUT="$out/tests" OMP_NUM_THREADS=4 bench/gpu/run.sh "$build" > "$out/tests.txt" 2>&1) &
-tests=$!
+tests=
+if [ "${SCREE_SUITE_TESTS:-1}" != 0 ]; then
+  (SCREE_BENCH_VALIDATION=0 SCREE_BENCH_DPS=" " SCREE_BENCH_WORK=/tmp/scree-suite-tests \
+    OUT="$out/tests" OMP_NUM_THREADS=4 bench/gpu/run.sh "$build" > "$out/tests.txt" 2>&1) &
+  tests=$!
+fi
 (SCREE_GPU_CASES="$cases" SCREE_SANITIZER_LIMIT=${SCREE_SANITIZER_LIMIT:-200} OUT="$out/sanitizer" \
   bench/gpu/racecheck.sh "$build" > "$out/racecheck.txt" 2>&1) &
 race=$!
 ("$build/validation/dem/scree-validate-dem" --case buoyancy --backend gpu \
   --buoyancy-sides "${SCREE_SUITE_SIDES:-12,16,20}" --output "$out/dem" > "$out/buoyancy.txt" 2>&1) &
 buoyancy=$!
-wait $tests; stamp "tests done (exit $?)"
-grep -E "test cases|assertions|FAILED|skipped|^== " "$out/tests.txt"
+if [ -n "$tests" ]; then
+  wait $tests; stamp "tests done (exit $?)"
+  grep -E "test cases|assertions|FAILED|skipped|^== " "$out/tests.txt"
+fi
 wait $buoyancy; stamp "buoyancy done (exit $?)"
 grep -E "buoyancy" "$out/buoyancy.txt"
 wait $race; stamp "racecheck done (exit $?)"
