@@ -1,15 +1,20 @@
 #!/usr/bin/env bash
 # Everything the GPU machine is needed for, in one device call (machines are scarce): first, at
-# once, the GPU tests (bench/gpu/run.sh without benchmark), compute-sanitizer racecheck per test
-# case (bench/gpu/racecheck.sh) and the buoyancy scene at fine resolutions (scree-validate-dem);
-# then, alone on the card so the timings hold, the bodies benchmark (bench/gpu/bodies.sh); then
-# the GPU validation runs (validation/validate.py --gpu) until SCREE_SUITE_VALIDATION_SECONDS.
-# Each part writes under $OUT as it goes, so a call cut short keeps what finished.
+# once, the GPU tests (bench/gpu/run.sh without benchmark), compute-sanitizer per test case
+# (bench/gpu/racecheck.sh: racecheck and memcheck) and the buoyancy scene at fine resolutions
+# (scree-validate-dem); then, alone on the card so the timings hold, the SPHERIC dam-break
+# benchmark (bench/gpu/run.sh, with the carried baseline solver beside it) and the bodies
+# benchmark (bench/gpu/bodies.sh); then the GPU validation runs (validation/validate.py --gpu)
+# until SCREE_SUITE_VALIDATION_SECONDS. Each part writes under $OUT as it goes, so a call cut
+# short keeps what finished.
 # Usage (GPU machine, repository root): bench/gpu/suite.sh [build folder]
 # Environment: OUT; SCREE_SUITE_TESTS (0: skip the GPU tests, e.g. when run.sh ran them in an
-#   earlier call); SCREE_SUITE_SIDES (buoyancy cube sides, default 12,16,20);
-#   SCREE_SUITE_CASES (validate.py --cases, default the 2D cases, cubes and debris flow);
-#   SCREE_SUITE_VALIDATION_SECONDS (default 240); SCREE_SANITIZER_LIMIT (default 200).
+#   earlier call); SCREE_SUITE_SANITIZERS (default "racecheck memcheck"; " " for none);
+#   SCREE_SANITIZER_LIMIT (seconds per test case, default 200); SCREE_SUITE_SIDES (buoyancy cube
+#   sides, default 12,16,20; " " skips it); SCREE_SUITE_DPS / SCREE_SUITE_STEPS (dam-break
+#   benchmark, default "0.006 0.004" / "150 100"; " " skips it); SCREE_SUITE_BODIES (0 skips the
+#   bodies benchmark); SCREE_SUITE_CASES (validate.py --cases, default the 2D cases, cubes and
+#   debris flow); SCREE_SUITE_VALIDATION_SECONDS (default 240; 0 skips the validation).
 set -uo pipefail
 cd "$(dirname "$0")/../.."
 build=${1:-build-gpu}
@@ -24,38 +29,60 @@ mkdir -p "$cases"
 start=$(date +%s)
 stamp() { echo "[$(($(date +%s) - start)) s] $*"; }
 
-stamp "tests, racecheck and buoyancy at once"
+stamp "tests, sanitizers and buoyancy at once"
 tests=
 if [ "${SCREE_SUITE_TESTS:-1}" != 0 ]; then
   (SCREE_BENCH_VALIDATION=0 SCREE_BENCH_DPS=" " SCREE_BENCH_WORK=/tmp/scree-suite-tests \
     OUT="$out/tests" OMP_NUM_THREADS=4 bench/gpu/run.sh "$build" > "$out/tests.txt" 2>&1) &
   tests=$!
 fi
-(SCREE_GPU_CASES="$cases" SCREE_SANITIZER_LIMIT=${SCREE_SANITIZER_LIMIT:-200} OUT="$out/sanitizer" \
-  bench/gpu/racecheck.sh "$build" > "$out/racecheck.txt" 2>&1) &
-race=$!
-("$build/validation/dem/scree-validate-dem" --case buoyancy --backend gpu \
-  --buoyancy-sides "${SCREE_SUITE_SIDES:-12,16,20}" --output "$out/dem" > "$out/buoyancy.txt" 2>&1) &
-buoyancy=$!
+sanitizers=()
+for tool in ${SCREE_SUITE_SANITIZERS:-racecheck memcheck}; do
+  (SCREE_SANITIZER_TOOL=$tool SCREE_GPU_CASES="$cases" \
+    SCREE_SANITIZER_LIMIT=${SCREE_SANITIZER_LIMIT:-200} OUT="$out/sanitizer" \
+    bench/gpu/racecheck.sh "$build" > "$out/$tool.txt" 2>&1) &
+  sanitizers+=("$tool:$!")
+done
+buoyancy=
+sides=${SCREE_SUITE_SIDES:-12,16,20}
+if [ -n "${sides// /}" ]; then
+  ("$build/validation/dem/scree-validate-dem" --case buoyancy --backend gpu \
+    --buoyancy-sides "$sides" --output "$out/dem" > "$out/buoyancy.txt" 2>&1) &
+  buoyancy=$!
+fi
 if [ -n "$tests" ]; then
   wait $tests; stamp "tests done (exit $?)"
   grep -E "test cases|assertions|FAILED|skipped|^== " "$out/tests.txt"
 fi
-wait $buoyancy; stamp "buoyancy done (exit $?)"
-grep -E "buoyancy" "$out/buoyancy.txt"
-wait $race; stamp "racecheck done (exit $?)"
-tail -20 "$out/racecheck.txt"
+if [ -n "$buoyancy" ]; then
+  wait $buoyancy; stamp "buoyancy done (exit $?)"
+  grep -E "buoyancy" "$out/buoyancy.txt"
+fi
+for entry in "${sanitizers[@]}"; do
+  wait "${entry#*:}"; stamp "${entry%%:*} done (exit $?)"
+  tail -12 "$out/${entry%%:*}.txt"
+done
 
-stamp "bodies benchmark"
-# A baseline solver carried by bench/gpu/carry.sh runs the case with rocks too.
+# A baseline solver carried by bench/gpu/carry.sh runs beside this one in both benchmarks.
 if [ -z "${SCREE_BENCH_BASELINE:-}" ] && [ -f "$build/baseline/scree-solver.xz" ]; then
   python3 -c "import lzma, shutil, sys; shutil.copyfileobj(lzma.open(sys.argv[1]), open(sys.argv[2], 'wb'))" \
     "$build/baseline/scree-solver.xz" /tmp/scree-baseline-solver && chmod +x /tmp/scree-baseline-solver &&
     export SCREE_BENCH_BASELINE=/tmp/scree-baseline-solver
 fi
-OUT="$out/bodies" bench/gpu/bodies.sh "$build" 100 > "$out/bodies.txt" 2>&1
-tail -7 "$out/bodies.txt"
+dps=${SCREE_SUITE_DPS:-0.006 0.004}
+if [ -n "${dps// /}" ]; then
+  stamp "dam-break benchmark"
+  SCREE_BENCH_TESTS=0 SCREE_BENCH_DPS="$dps" SCREE_BENCH_STEPS="${SCREE_SUITE_STEPS:-150 100}" \
+    OUT="$out/dambreak" bench/gpu/run.sh "$build" > "$out/dambreak.txt" 2>&1
+  tail -8 "$out/dambreak.txt"
+fi
+if [ "${SCREE_SUITE_BODIES:-1}" != 0 ]; then
+  stamp "bodies benchmark"
+  OUT="$out/bodies" bench/gpu/bodies.sh "$build" 100 > "$out/bodies.txt" 2>&1
+  tail -7 "$out/bodies.txt"
+fi
 
+[ "${SCREE_SUITE_VALIDATION_SECONDS:-240}" = 0 ] && { stamp "done"; exit 0; }
 stamp "validation"
 [ -f "$build/prebuilt.tar.xz" ] &&
   python3 -c "import sys, tarfile; tarfile.open(sys.argv[1]).extractall('/tmp')" "$build/prebuilt.tar.xz"
