@@ -1,7 +1,13 @@
 # Rigid bodies and DCDEM contacts (dry scenes built in memory, run on the CPU backend).
 scree_add_test(NAME body_tests LABELS unit
-  SOURCES restitution_tests.cpp friction_tests.cpp substep_tests.cpp periodic_body_tests.cpp
-          dem_scene.cpp
+  SOURCES restitution_tests.cpp substep_tests.cpp periodic_body_tests.cpp dem_scene.cpp
+  LIBRARIES scree_solver_app)
+
+# The block on the incline (2 s of sliding and of holding still: 40 s of CPU, 4x that under the
+# sanitizers): a validation scene, run with the validation label (the release run of CI), not in
+# the sanitizer run of the unit tests.
+scree_add_test(NAME body_friction_tests LABELS validation
+  SOURCES friction_tests.cpp dem_scene.cpp
   LIBRARIES scree_solver_app)
 
 # Wet scenes: minutes of CPU time, outside the CI labels (ctest -L slow).
