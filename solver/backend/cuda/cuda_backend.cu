@@ -43,6 +43,7 @@
 #include "solver/backend/cuda/device_buffer.hpp"
 #include "solver/backend/cuda/phase_timer.hpp"
 #include "solver/backend/cuda/rank_staging.cuh"
+#include "solver/backend/cuda/step_checks.cuh"
 #include "solver/backend/cuda/step_kernels.cuh"
 #include "solver/backend/rank_exchange.hpp"
 #include "solver/backend/time_step_choice.hpp"
@@ -729,56 +730,21 @@ class CudaBackend final : public Backend {
     timer_.mark("bodies");
   }
 
-  // Reads the step's counters; reports the first non-finite particle, else the flagged ones in
-  // index order (as OpenmpBackend::check_particles).
+  // Reads the step's counters and reports its lost or non-finite particles (step_checks.cuh);
+  // the sort arrays and the second state buffer are free between steps.
   void report_checks(double time, StepReport& report) {
-    if (count_ == 0) return;
-    cuda::StepCounters counters{};
-    download(&counters, counters_.data(), 1);
-    report.contact_overflow += counters.contact_overflow;
-    if (counters.first_non_finite < count_) {
-      const std::uint32_t i = counters.first_non_finite;
-      Vector3d position;
-      float4 packed;
-      download(&position, position_.data() + i, 1);
-      download(&packed, velocity_density_.data() + i, 1);
-      download(&report.non_finite_id, id_.data() + i, 1);
-      const Vector3f velocity{packed.x, packed.y, packed.z};
-      report.non_finite = true;
-      report.non_finite_position = position;
-      report.non_finite_what = describe_non_finite(position, velocity, packed.w);
-      return;
-    }
-    if (counters.flagged == 0) return;
-    // The sort arrays are free between steps: the list and the packed records go there and
-    // into the second state buffer.
-    SCREE_CUDA_CHECK(cudaMemsetAsync(listed_count_.data(), 0, sizeof(std::uint32_t)));
-    cuda::list_flagged_kernel<<<cuda::block_count(count_), cuda::kBlockSize>>>(
-        flags_.data(), count_, scratch_[0].data(), listed_count_.data());
-    SCREE_CUDA_CHECK_LAUNCH("list_flagged_kernel");
-    std::uint32_t listed = 0;
-    download(&listed, listed_count_.data(), 1);
-    std::vector<std::uint32_t> list(listed);
-    download(list.data(), scratch_[0].data(), listed);
-    std::sort(list.begin(), list.end());
-    upload(scratch_[0].data(), list.data(), listed);
-    cuda::gather_listed_kernel<<<cuda::block_count(listed), cuda::kBlockSize>>>(
-        scratch_[0].data(), listed, position_.data(), velocity_density_.data(), id_.data(),
-        flags_.data(), other_position_.data(), other_velocity_density_.data(), scratch_[1].data(),
-        scratch_[2].data());
-    SCREE_CUDA_CHECK_LAUNCH("gather_listed_kernel");
-    std::vector<Vector3d> positions(listed);
-    std::vector<float4> packed(listed);
-    std::vector<std::uint32_t> ids(listed), flags(listed);
-    download(positions.data(), other_position_.data(), listed);
-    download(packed.data(), other_velocity_density_.data(), listed);
-    download(ids.data(), scratch_[1].data(), listed);
-    download(flags.data(), scratch_[2].data(), listed);
-    for (std::uint32_t k = 0; k < listed; ++k) {
-      report.lost.push_back(make_lost_particle(ids[k], positions[k],
-                                               {packed[k].x, packed[k].y, packed[k].z}, packed[k].w,
-                                               time, flags[k]));
-    }
+    const cuda::CheckedArrays arrays{position_.data(),
+                                     velocity_density_.data(),
+                                     id_.data(),
+                                     flags_.data(),
+                                     counters_.data(),
+                                     listed_count_.data(),
+                                     scratch_[0].data(),
+                                     scratch_[1].data(),
+                                     scratch_[2].data(),
+                                     other_position_.data(),
+                                     other_velocity_density_.data()};
+    cuda::report_step_checks(arrays, count_, time, report);
   }
 
   SolverSettings settings_;
