@@ -491,6 +491,13 @@ class CudaBackend final : public Backend {
     if (count_ == 0) {  // (a rank may hold none for a while: it still takes part in the step)
       choose_time_step(settings_, combined({}), time, report);
       check_motion_within_halo(report.time_step);
+      if (can_overlap_exchange()) {  // the others make the next exchange now: so does this one
+        const ExchangeInterior interior = exchange_->interior();
+        exchange_->begin_exchange({}, {}, {}, {});
+        exchange_->finish_exchange(ahead_incoming_, ahead_halo_);
+        ahead_interior_ = interior;
+        exchanged_ahead_ = true;
+      }
       return;
     }
     const CellNeighbourWalker walker{settings_.grid, cell_begin_.data()};
