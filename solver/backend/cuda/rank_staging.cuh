@@ -191,6 +191,18 @@ class RankStaging {
     return bytes;
   }
 
+  // The indices i with scratch.selected[i] != 0, in order, into scratch.list; their number.
+  static std::uint32_t list_selected(const StagingScratch& scratch, std::uint32_t count,
+                                     void* select_scratch, std::size_t select_scratch_bytes) {
+    SCREE_CUDA_CHECK(cub::DeviceSelect::Flagged(select_scratch, select_scratch_bytes,
+                                                scratch.indices, scratch.selected, scratch.list,
+                                                scratch.listed_count, static_cast<int>(count)));
+    std::uint32_t listed = 0;
+    SCREE_CUDA_CHECK(
+        cudaMemcpy(&listed, scratch.listed_count, sizeof(listed), cudaMemcpyDeviceToHost));
+    return listed;
+  }
+
   // Steps 1 and 2: the particles leaving the device into `outgoing` (index order).
   void download_listed(const StagedArrays& arrays, std::uint32_t count,
                        const ExchangeInterior& interior, const StagingScratch& scratch,
@@ -203,12 +215,8 @@ class RankStaging {
                                                              interior, arrays.flags,
                                                              scratch.selected, scratch.indices);
     SCREE_CUDA_CHECK_LAUNCH("mark_outgoing_kernel");
-    SCREE_CUDA_CHECK(cub::DeviceSelect::Flagged(select_scratch, select_scratch_bytes,
-                                                scratch.indices, scratch.selected, scratch.list,
-                                                scratch.listed_count, static_cast<int>(count)));
-    std::uint32_t listed = 0;
-    SCREE_CUDA_CHECK(
-        cudaMemcpy(&listed, scratch.listed_count, sizeof(listed), cudaMemcpyDeviceToHost));
+    const std::uint32_t listed =
+        list_selected(scratch, count, select_scratch, select_scratch_bytes);
     outgoing.resize(listed, verlet);
     if (listed == 0) return;
     // The sort's gather (target[k] = source[list[k]]) packs them.
@@ -245,12 +253,8 @@ class RankStaging {
         arrays.positions, arrays.flags, group, kNearCutGroup, count, interior, scratch.selected,
         scratch.indices, nullptr);
     SCREE_CUDA_CHECK_LAUNCH("select_leaving_kernel");
-    SCREE_CUDA_CHECK(cub::DeviceSelect::Flagged(select_scratch, select_scratch_bytes,
-                                                scratch.indices, scratch.selected, scratch.list,
-                                                scratch.listed_count, static_cast<int>(count)));
-    std::uint32_t listed = 0;
-    SCREE_CUDA_CHECK(
-        cudaMemcpy(&listed, scratch.listed_count, sizeof(listed), cudaMemcpyDeviceToHost));
+    const std::uint32_t listed =
+        list_selected(scratch, count, select_scratch, select_scratch_bytes);
     outgoing.resize(listed, false);
     if (listed == 0) return;
     Vector3d* positions = leaving_positions_.reserve(listed);
