@@ -34,10 +34,16 @@ namespace scree::cuda {
 // The flag that removes a particle at the next sort (any non-zero status does).
 constexpr std::uint8_t kLeavesDevice = 0xff;
 
-// Whether p lies outside the interior (its coordinate on the interior's axis).
+// p's coordinate on the interior's axis.
+__device__ __forceinline__ double interior_coordinate(const Vector3d& p,
+                                                      const ExchangeInterior& interior) {
+  return interior.axis == 0 ? p.x : (interior.axis == 1 ? p.y : p.z);
+}
+
+// Whether p lies outside the interior.
 __device__ __forceinline__ bool outside_interior(const Vector3d& p,
                                                  const ExchangeInterior& interior) {
-  const double c = interior.axis == 0 ? p.x : (interior.axis == 1 ? p.y : p.z);
+  const double c = interior_coordinate(p, interior);
   return !(c >= interior.lower && c < interior.upper);
 }
 
@@ -71,8 +77,7 @@ __global__ void mark_groups_kernel(const Vector3d* __restrict__ positions,
                                    std::uint8_t* __restrict__ group) {
   const std::uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i >= count) return;
-  const Vector3d& p = positions[i];
-  const double c = interior.axis == 0 ? p.x : (interior.axis == 1 ? p.y : p.z);
+  const double c = interior_coordinate(positions[i], interior);
   const bool inside = c >= interior.lower + margin && c < interior.upper - margin;
   group[i] = halo[i] ? kHaloGroup : (inside ? kInsideGroup : kNearCutGroup);
 }
@@ -211,10 +216,7 @@ class RankStaging {
     const bool verlet = arrays.previous != nullptr;
     outgoing.resize(0, verlet);
     if (count == 0) return;
-    mark_outgoing_kernel<<<block_count(count), kBlockSize>>>(arrays.positions, arrays.halo, count,
-                                                             interior, arrays.flags,
-                                                             scratch.selected, scratch.indices);
-    SCREE_CUDA_CHECK_LAUNCH("mark_outgoing_kernel");
+    mark_outgoing(arrays, count, interior, scratch);
     const std::uint32_t listed =
         list_selected(scratch, count, select_scratch, select_scratch_bytes);
     outgoing.resize(listed, verlet);
@@ -289,8 +291,9 @@ class RankStaging {
     return escaped;
   }
 
-  // Step 1 alone, at the start of the step after an overlapped exchange: the particles that
-  // download_leaving_group handed over and the old halo are flagged to leave at the sort.
+  // Step 1: what leaves the device flagged, the owned particles outside the interior selected
+  // (alone at the start of the step after an overlapped exchange: the particles that
+  // download_leaving_group handed over and the old halo are flagged to leave at the sort).
   void mark_outgoing(const StagedArrays& arrays, std::uint32_t count,
                      const ExchangeInterior& interior, const StagingScratch& scratch) {
     if (count == 0) return;
