@@ -19,6 +19,7 @@
 #include "solver/io/frame.hpp"
 #include "solver/io/frame_parts.hpp"
 #include "solver/physics/particle_kind.hpp"
+#include "tests/distributed/traffic_line.hpp"
 
 namespace fs = std::filesystem;
 
@@ -253,12 +254,8 @@ namespace {
 // The ranks' traffic line ("... (N of M overlapped with computation)") from a run's log: N.
 int overlapped_exchanges(const fs::path& log) {
   std::ifstream log_file(log);
-  const std::string text((std::istreambuf_iterator<char>(log_file)), {});
-  const auto end = text.rfind(" overlapped with computation)");
-  REQUIRE(end != std::string::npos);
-  const auto of = text.rfind(" of ", end);
-  const auto begin = text.rfind('(', of) + 1;
-  return std::stoi(text.substr(begin, of - begin));
+  return scree::testing::overlapped_exchanges(
+      std::string((std::istreambuf_iterator<char>(log_file)), {}));
 }
 
 }  // namespace

@@ -17,6 +17,7 @@
 #include "solver/io/case_directory.hpp"
 #include "solver/io/frame.hpp"
 #include "solver/physics/particle_kind.hpp"
+#include "tests/distributed/traffic_line.hpp"
 
 namespace fs = std::filesystem;
 using scree::gpu_testing::skip_without_gpu;
@@ -79,15 +80,6 @@ std::string log_of(const fs::path& output) {
   return std::string((std::istreambuf_iterator<char>(file)), {});
 }
 
-// The ranks' traffic line ("... (N of M overlapped with computation)") of a run's log: N.
-int overlapped_exchanges(const std::string& log) {
-  const auto end = log.rfind(" overlapped with computation)");
-  REQUIRE(end != std::string::npos);
-  const auto of = log.rfind(" of ", end);
-  const auto begin = log.rfind('(', of) + 1;
-  return std::stoi(log.substr(begin, of - begin));
-}
-
 scree::ParticleState last_frame(const fs::path& output, std::uint64_t& step) {
   fs::path last;
   for (const auto& entry : fs::directory_iterator(output / "frames")) {
@@ -147,7 +139,7 @@ TEST_CASE("GPU ranks: a 3D dam break on 2 and 3 ranks gives one rank's result", 
     const std::string log = log_of(output);
     UNSCOPED_INFO(log);
     // Every exchange but the first and those that may cut again (one in 20).
-    CHECK(overlapped_exchanges(log) > 90);
+    CHECK(scree::testing::overlapped_exchanges(log) > 90);
     std::uint64_t step = 0;
     const scree::ParticleState many = last_frame(output, step);
     CHECK(step == step_one);
