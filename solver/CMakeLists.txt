@@ -9,6 +9,7 @@ find_package(ZLIB REQUIRED)
 add_library(scree_io STATIC
   io/atomic_file.cpp
   io/frame.cpp
+  io/frame_range.cpp
   io/frame_parts.cpp
   io/key_value_text.cpp
   io/case_parameters.cpp

@@ -26,6 +26,7 @@
 #include "solver/io/atomic_file.hpp"
 #include "solver/io/case_directory.hpp"
 #include "solver/io/frame_parts.hpp"
+#include "solver/io/frame_range.hpp"
 #include "solver/physics/dem/contact_candidates.hpp"
 #include "solver/physics/particle_kind.hpp"
 
@@ -193,7 +194,16 @@ RunResult run_simulation(const RunOptions& options, std::ostream& main_log) {
   } restore_signals{previous_interrupt, previous_terminate};
   if (options.threads > 0) omp_set_num_threads(options.threads);
 
-  const io::CaseData case_data = io::read_case_directory(options.case_directory);
+  // On several ranks each reads its share of the particles (docs/distributed.md, "Start").
+  const bool several_ranks = options.ranks && options.ranks->rank_count() > 1;
+  const io::CaseData case_data =
+      several_ranks
+          ? io::read_case_directory(
+                options.case_directory, options.ranks->rank(), options.ranks->rank_count(),
+                io::gather_through_sum(
+                    options.ranks->rank(), options.ranks->rank_count(),
+                    [&](double* values, std::size_t count) { options.ranks->sum(values, count); }))
+          : io::read_case_directory(options.case_directory);
   io::CaseParameters parameters = case_data.parameters;
   if (options.time_max > 0) parameters.time_max = options.time_max;
   const SolverSettings settings = make_solver_settings(parameters);
@@ -244,19 +254,27 @@ RunResult run_simulation(const RunOptions& options, std::ostream& main_log) {
       bool share = false;
       try {
         // On several ranks each reads some of the parts of a frame in parts (part k on rank
-        // k mod ranks), so that no rank holds the whole frame; a frame in one file is read by all.
-        io::Frame frame =
-            exchange ? io::read_frame_file(path.string()) : io::read_frame(path.string());
+        // k mod ranks), or its share of the particles of a frame in one file, so that no rank
+        // holds the whole frame.
+        io::Frame frame = exchange
+                              ? io::read_frame_share(
+                                    path.string(), exchange->rank(), exchange->rank_count(),
+                                    io::gather_through_sum(exchange->rank(), exchange->rank_count(),
+                                                           [&](double* values, std::size_t count) {
+                                                             exchange->sum(values, count);
+                                                           }))
+                              : io::read_frame(path.string());
+        share = exchange != nullptr;
         std::vector<std::uint64_t> parts;
-        if (exchange && io::is_frame_manifest(frame)) {
-          share = true;
+        const bool manifest = exchange && io::is_frame_manifest(frame);
+        if (manifest) {
           const std::uint64_t part_count = io::frame_part_count(frame, path.string());
           for (std::uint64_t part = static_cast<std::uint64_t>(exchange->rank()); part < part_count;
                part += static_cast<std::uint64_t>(exchange->rank_count()))
             parts.push_back(part);
           frame = io::merge_selected_frame_parts(frame, path.string(), parts);
         }
-        state = share && parts.empty() ? ParticleState{} : state_from_frame(frame);
+        state = manifest && parts.empty() ? ParticleState{} : state_from_frame(frame);
         if (with_bodies) bodies::read_body_fields(frame, path.string(), body_system);
         counters = get_counters(frame);
         time = frame.time;
@@ -295,8 +313,12 @@ RunResult run_simulation(const RunOptions& options, std::ostream& main_log) {
                                "empty folder (nothing was overwritten)");
     }
     state = state_from_frame(case_data.particles);
-    counters.particles_initial = state.size();
-    for (const std::uint32_t kind : state.kind) counters.fluid_initial += is_fluid(kind) ? 1 : 0;
+    state_is_share = case_data.particles_are_share;
+    double counts[2] = {static_cast<double>(state.size()), 0.0};
+    for (const std::uint32_t kind : state.kind) counts[1] += is_fluid(kind) ? 1.0 : 0.0;
+    if (state_is_share) options.ranks->sum(counts, 2);
+    counters.particles_initial = static_cast<std::uint64_t>(counts[0]);
+    counters.fluid_initial = static_cast<std::uint64_t>(counts[1]);
   }
   summary.particles_initial = counters.particles_initial;
   all_ranks_here();  // every rank has looked for frames before rank 0 writes one
@@ -304,8 +326,17 @@ RunResult run_simulation(const RunOptions& options, std::ostream& main_log) {
   std::unique_ptr<Backend> backend = make_backend(options.backend, settings);
   if (exchange) {
     backend->join_ranks(*exchange, std::max(support, contact_reach));
+    double total_read = static_cast<double>(state.size());
+    double largest_read = total_read;
+    exchange->sum(&total_read, 1);
+    exchange->maximum(&largest_read, 1);
     state = state_is_share ? exchange->select_share(state) : exchange->select_part(state);
     log << "ranks: " << exchange->describe() << "\n";
+    // What the start read: a share of the particles each (at most about 1/R of them), or all.
+    log << "ranks: started from " << (state_is_share ? "shares" : "every rank reading all")
+        << " of "
+        << static_cast<std::uint64_t>(total_read / (state_is_share ? 1 : exchange->rank_count()))
+        << " particles (at most " << static_cast<std::uint64_t>(largest_read) << " on one rank)\n";
   }
   backend->load_bodies(body_system);
   backend->load(state);

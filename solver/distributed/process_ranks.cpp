@@ -64,6 +64,17 @@ std::unique_ptr<RankExchange> ProcessRanks::make_exchange(const CellGrid& grid,
   return nullptr;
 }
 
+void ProcessRanks::sum(double* values, std::size_t count) const {
+#if defined(SCREE_HAVE_MPI)
+  if (initialized_ && rank_count_ > 1)
+    MPI_Allreduce(MPI_IN_PLACE, values, static_cast<int>(count), MPI_DOUBLE, MPI_SUM,
+                  MPI_COMM_WORLD);
+#else
+  (void)values;
+  (void)count;
+#endif
+}
+
 void ProcessRanks::abort_all(int exit_code) const {
 #if defined(SCREE_HAVE_MPI)
   if (initialized_ && rank_count_ > 1) MPI_Abort(MPI_COMM_WORLD, exit_code);

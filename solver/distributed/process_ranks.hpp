@@ -4,6 +4,7 @@
 // running the case several times into one folder.
 #pragma once
 
+#include <cstddef>
 #include <memory>
 
 #include "solver/backend/rank_exchange.hpp"
@@ -24,6 +25,9 @@ class ProcessRanks {
   int rank_count() const { return rank_count_; }
   // The exchange of a run over all ranks (null on one rank).
   std::unique_ptr<RankExchange> make_exchange(const CellGrid& grid, double halo_width) const;
+  // Sums `values` over all ranks, in place (MPI_Allreduce; nothing on one rank): for the work
+  // before the run's exchange exists (reading the case in shares).
+  void sum(double* values, std::size_t count) const;
   // Ends every rank (after an error on one, the others would wait for it forever).
   [[noreturn]] void abort_all(int exit_code) const;
 

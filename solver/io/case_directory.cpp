@@ -1,6 +1,7 @@
 #include "solver/io/case_directory.hpp"
 
 #include <filesystem>
+#include <functional>
 #include <stdexcept>
 #include <vector>
 
@@ -68,9 +69,8 @@ void check_body_particles(const std::string& case_directory, CaseData& data) {
   }
 }
 
-}  // namespace
-
-CaseData read_case_directory(const std::string& case_directory) {
+// Both files there, parameters.txt read; the particles are read by the caller.
+CaseData read_case_parameters_of(const std::string& case_directory) {
   if (!std::filesystem::is_directory(case_directory)) {
     throw std::runtime_error("case folder '" + case_directory +
                              "' does not exist; create it with scree-gencase");
@@ -85,24 +85,24 @@ CaseData read_case_directory(const std::string& case_directory) {
   }
   CaseData data;
   data.parameters = read_case_parameters(case_parameters_path(case_directory));
-  try {
-    data.particles = read_frame(case_particles_path(case_directory));
-  } catch (const FrameError& error) {
-    throw FrameError(std::string(error.what()) + "; regenerate the case with scree-gencase");
-  }
+  return data;
+}
+
+// The fields and the particle count (`total`: all of particles.bin, also for a share) against
+// parameters.txt; then bodies.txt and materials.txt.
+void check_case(const std::string& case_directory, std::uint64_t total, CaseData& data) {
   for (const char* name : {"id", "kind", "position", "velocity", "density"}) {
     if (!data.particles.has_field(name)) {
       throw std::runtime_error(case_particles_path(case_directory) + ": missing field '" + name +
                                "'; regenerate the case with scree-gencase");
     }
   }
-  if (data.particles.particle_count !=
-      data.parameters.fluid_count + data.parameters.boundary_count) {
-    throw std::runtime_error(
-        case_directory + ": particles.bin holds " + std::to_string(data.particles.particle_count) +
-        " particles but parameters.txt says " + std::to_string(data.parameters.fluid_count) +
-        " fluid + " + std::to_string(data.parameters.boundary_count) +
-        " boundary; regenerate the case with scree-gencase");
+  if (total != data.parameters.fluid_count + data.parameters.boundary_count) {
+    throw std::runtime_error(case_directory + ": particles.bin holds " + std::to_string(total) +
+                             " particles but parameters.txt says " +
+                             std::to_string(data.parameters.fluid_count) + " fluid + " +
+                             std::to_string(data.parameters.boundary_count) +
+                             " boundary; regenerate the case with scree-gencase");
   }
   check_body_particles(case_directory, data);
   const std::string materials_path = material_table_path(case_directory);
@@ -118,6 +118,38 @@ CaseData read_case_directory(const std::string& case_directory) {
       }
     }
   }
+}
+
+Frame read_case_particles(const std::string& case_directory,
+                          const std::function<Frame(const std::string&)>& read) {
+  try {
+    return read(case_particles_path(case_directory));
+  } catch (const FrameError& error) {
+    throw FrameError(std::string(error.what()) + "; regenerate the case with scree-gencase");
+  }
+}
+
+}  // namespace
+
+CaseData read_case_directory(const std::string& case_directory) {
+  CaseData data = read_case_parameters_of(case_directory);
+  data.particles =
+      read_case_particles(case_directory, [](const std::string& path) { return read_frame(path); });
+  check_case(case_directory, data.particles.particle_count, data);
+  return data;
+}
+
+CaseData read_case_directory(const std::string& case_directory, int share, int share_count,
+                             const SliceGather& gather) {
+  if (share_count <= 1 || std::filesystem::exists(body_table_path(case_directory)))
+    return read_case_directory(case_directory);
+  CaseData data = read_case_parameters_of(case_directory);
+  std::uint64_t total = 0;
+  data.particles = read_case_particles(case_directory, [&](const std::string& path) {
+    return read_frame_share(path, share, share_count, gather, &total);
+  });
+  data.particles_are_share = true;
+  check_case(case_directory, total, data);
   return data;
 }
 

@@ -13,6 +13,7 @@
 #include "solver/io/body_table.hpp"
 #include "solver/io/case_parameters.hpp"
 #include "solver/io/frame.hpp"
+#include "solver/io/frame_range.hpp"
 #include "solver/io/material_table.hpp"
 
 namespace scree::io {
@@ -25,6 +26,8 @@ struct CaseData {
   Frame particles;
   std::optional<BodyTable> bodies;         // bodies.txt; absent when the case has no bodies
   std::optional<MaterialTable> materials;  // materials.txt; written by gencase with bodies
+  // `particles` is this rank's share of particles.bin, not all of it (the overload below).
+  bool particles_are_share = false;
 };
 
 // Creates the folder if needed and writes both files atomically.
@@ -35,5 +38,12 @@ void write_case_directory(const std::string& case_directory, const CaseData& dat
 // when present (its particle count per body against the body particles of particles.bin), and
 // materials.txt when present (every body's material must be in it).
 CaseData read_case_directory(const std::string& case_directory);
+// The same on several ranks, each reading about 1/R of particles.bin (docs/distributed.md,
+// "Start"): without bodies, rank `share` of `share_count` keeps only its index range of the
+// particles (read_frame_share; the whole file's CRC-32 checked with the other ranks through
+// `gather`) and particles_are_share is set. With bodies every rank reads every particle: the body
+// system is built from every wall and body particle. Collective: every rank calls it.
+CaseData read_case_directory(const std::string& case_directory, int share, int share_count,
+                             const SliceGather& gather);
 
 }  // namespace scree::io

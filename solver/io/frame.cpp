@@ -9,6 +9,7 @@
 
 #include "solver/io/atomic_file.hpp"
 #include "solver/io/frame_parts.hpp"
+#include "solver/io/frame_range.hpp"
 
 namespace scree::io {
 
@@ -172,6 +173,101 @@ void encode_frame_into(const Frame& frame, ByteSink& writer) {
 
 constexpr std::size_t kTrailerBytes = sizeof(std::uint32_t) + sizeof(kFrameEndMagic);
 
+// Reads a frame file's header and field table from a stream without loading the field data
+// (read_frame_layout): the data are skipped, their offsets kept.
+class StreamReader {
+ public:
+  StreamReader(std::ifstream& stream, std::uint64_t end, std::string source)
+      : stream_(stream), end_(end), source_(std::move(source)) {}
+  template <class T>
+  T get() {
+    require(sizeof(T));
+    T value;
+    stream_.read(reinterpret_cast<char*>(&value), sizeof(T));
+    advance(sizeof(T));
+    return value;
+  }
+  std::string get_string() {
+    const auto size = get<std::uint32_t>();
+    require(size);
+    std::string text(size, '\0');
+    stream_.read(text.data(), size);
+    advance(size);
+    return text;
+  }
+  void skip(std::uint64_t size) {
+    require(size);
+    stream_.seekg(static_cast<std::streamoff>(size), std::ios::cur);
+    advance(size);
+  }
+  std::uint64_t position() const { return position_; }
+
+ private:
+  void require(std::uint64_t size) const {
+    if (size > end_ - position_) {
+      throw FrameError("frame file '" + source_ +
+                       "' is truncated (ends inside its header or data); it cannot be used");
+    }
+  }
+  void advance(std::uint64_t size) {
+    if (!stream_) throw FrameError("cannot read frame file '" + source_ + "'");
+    position_ += size;
+  }
+  std::ifstream& stream_;
+  std::uint64_t end_;
+  std::uint64_t position_ = 0;
+  std::string source_;
+};
+
+// The header, metadata and field table of a frame (after its magic, which the caller checked);
+// `field_data(field, size)` takes each field's `size` data bytes (reads or skips them).
+template <class Reader, class FieldData>
+Frame parse_frame(Reader& reader, const std::string& source, FieldData&& field_data) {
+  for (std::size_t i = 0; i < sizeof(kFrameMagic); ++i) reader.template get<char>();
+  const auto version = reader.template get<std::uint32_t>();
+  if (version < kOldestFrameVersion || version > kFrameVersion) {
+    throw FrameError("frame file '" + source + "' has format version " + std::to_string(version) +
+                     "; this build reads versions " + std::to_string(kOldestFrameVersion) + " to " +
+                     std::to_string(kFrameVersion));
+  }
+  Frame frame;
+  frame.dimensions = reader.template get<std::uint32_t>();
+  frame.step = reader.template get<std::uint64_t>();
+  frame.time = reader.template get<double>();
+  frame.time_step = reader.template get<double>();
+  frame.frame_index = reader.template get<std::uint64_t>();
+  frame.particle_count = reader.template get<std::uint64_t>();
+  const auto metadata_count = reader.template get<std::uint32_t>();
+  for (std::uint32_t i = 0; i < metadata_count; ++i) {
+    std::string key = reader.get_string();
+    frame.metadata[key] = reader.get_string();
+  }
+  const auto field_count = reader.template get<std::uint32_t>();
+  for (std::uint32_t i = 0; i < field_count; ++i) {
+    FrameField field;
+    field.name = reader.get_string();
+    field.type = static_cast<FieldType>(reader.template get<std::uint32_t>());
+    if (field_type_bytes(field.type) == 0) {
+      throw FrameError("frame file '" + source + "' field '" + field.name + "' has unknown type");
+    }
+    field.components = reader.template get<std::uint32_t>();
+    std::uint64_t count = frame.particle_count;
+    if (version >= 2) count = reader.template get<std::uint64_t>();
+    if (count != frame.particle_count) field.count = count;
+    const auto size = reader.template get<std::uint64_t>();
+    // Checked without overflow: count * components * type size == size.
+    const std::uint64_t element_bytes =
+        static_cast<std::uint64_t>(field.components) * field_type_bytes(field.type);
+    if (element_bytes == 0 || size % element_bytes != 0 || size / element_bytes != count) {
+      throw FrameError("frame file '" + source + "' field '" + field.name +
+                       "' size does not match its element count");
+    }
+    field_data(field, size);
+    frame.fields.push_back(std::move(field));
+  }
+  return frame;
+}
+
 }  // namespace
 
 std::size_t field_type_bytes(FieldType type) {
@@ -242,49 +338,41 @@ Frame decode_frame(const std::vector<std::uint8_t>& bytes, const std::string& so
     throw FrameError("frame file '" + source + "' is damaged (CRC-32 mismatch)");
   }
   ByteReader reader(bytes, body, source);
-  for (std::size_t i = 0; i < sizeof(kFrameMagic); ++i) reader.get<char>();
-  const auto version = reader.get<std::uint32_t>();
-  if (version < kOldestFrameVersion || version > kFrameVersion) {
-    throw FrameError("frame file '" + source + "' has format version " + std::to_string(version) +
-                     "; this build reads versions " + std::to_string(kOldestFrameVersion) + " to " +
-                     std::to_string(kFrameVersion));
-  }
-  Frame frame;
-  frame.dimensions = reader.get<std::uint32_t>();
-  frame.step = reader.get<std::uint64_t>();
-  frame.time = reader.get<double>();
-  frame.time_step = reader.get<double>();
-  frame.frame_index = reader.get<std::uint64_t>();
-  frame.particle_count = reader.get<std::uint64_t>();
-  const auto metadata_count = reader.get<std::uint32_t>();
-  for (std::uint32_t i = 0; i < metadata_count; ++i) {
-    std::string key = reader.get_string();
-    frame.metadata[key] = reader.get_string();
-  }
-  const auto field_count = reader.get<std::uint32_t>();
-  for (std::uint32_t i = 0; i < field_count; ++i) {
-    FrameField field;
-    field.name = reader.get_string();
-    field.type = static_cast<FieldType>(reader.get<std::uint32_t>());
-    if (field_type_bytes(field.type) == 0) {
-      throw FrameError("frame file '" + source + "' field '" + field.name + "' has unknown type");
-    }
-    field.components = reader.get<std::uint32_t>();
-    std::uint64_t count = frame.particle_count;
-    if (version >= 2) count = reader.get<std::uint64_t>();
-    if (count != frame.particle_count) field.count = count;
-    const auto size = reader.get<std::uint64_t>();
-    // Checked without overflow: count * components * type size == size.
-    const std::uint64_t element_bytes =
-        static_cast<std::uint64_t>(field.components) * field_type_bytes(field.type);
-    if (element_bytes == 0 || size % element_bytes != 0 || size / element_bytes != count) {
-      throw FrameError("frame file '" + source + "' field '" + field.name +
-                       "' size does not match its element count");
-    }
+  return parse_frame(reader, source, [&](FrameField& field, std::uint64_t size) {
     reader.get_bytes(field.bytes, size);
-    frame.fields.push_back(std::move(field));
+  });
+}
+
+FrameLayout read_frame_layout(const std::string& path) {
+  std::ifstream stream(path, std::ios::binary | std::ios::ate);
+  if (!stream) throw FrameError("cannot open frame file '" + path + "'");
+  const auto size = static_cast<std::uint64_t>(stream.tellg());
+  char magic[sizeof(kFrameMagic)] = {};
+  char end_magic[sizeof(kFrameEndMagic)] = {};
+  FrameLayout layout;
+  if (size >= sizeof(kFrameMagic) + kTrailerBytes) {
+    stream.seekg(0);
+    stream.read(magic, sizeof(magic));
+    stream.seekg(static_cast<std::streamoff>(size - kTrailerBytes));
+    stream.read(reinterpret_cast<char*>(&layout.stored_checksum), sizeof(layout.stored_checksum));
+    stream.read(end_magic, sizeof(end_magic));
   }
-  return frame;
+  if (!stream || size < sizeof(kFrameMagic) + kTrailerBytes ||
+      std::memcmp(magic, kFrameMagic, sizeof(kFrameMagic)) != 0) {
+    throw FrameError("'" + path + "' is not a Scree frame file (bad magic or too short)");
+  }
+  if (std::memcmp(end_magic, kFrameEndMagic, sizeof(kFrameEndMagic)) != 0) {
+    throw FrameError("frame file '" + path +
+                     "' is truncated (no end marker): it was not written completely");
+  }
+  layout.checked_bytes = size - kTrailerBytes;
+  stream.seekg(0);
+  StreamReader reader(stream, layout.checked_bytes, path);
+  layout.frame = parse_frame(reader, path, [&](FrameField&, std::uint64_t field_size) {
+    layout.data_offsets.push_back(reader.position());
+    reader.skip(field_size);
+  });
+  return layout;
 }
 
 void write_frame(const std::string& path, const Frame& frame) {

@@ -150,6 +150,30 @@ double largest_position_difference(const RunResult& a, const RunResult& b, doubl
   return largest;
 }
 
+// The start line of a run on several ranks: "ranks: started from shares of N particles (at most
+// K on one rank)", or "... from every rank reading all of N ...".
+struct StartRead {
+  bool shares = false;
+  std::size_t total = 0;
+  std::size_t largest = 0;
+};
+StartRead start_read(const fs::path& log) {
+  std::ifstream log_file(log);
+  const std::string text((std::istreambuf_iterator<char>(log_file)), {});
+  const std::string lead = "ranks: started from ";
+  const auto begin = text.find(lead);
+  REQUIRE(begin != std::string::npos);
+  StartRead read;
+  read.shares = text.compare(begin + lead.size(), 6, "shares") == 0;
+  const auto of = text.find(" of ", begin);
+  const auto most = text.find("(at most ", begin);
+  REQUIRE(of != std::string::npos);
+  REQUIRE(most != std::string::npos);
+  read.total = std::stoull(text.substr(of + 4));
+  read.largest = std::stoull(text.substr(most + 9));
+  return read;
+}
+
 }  // namespace
 
 TEST_CASE("a dam break with bodies gives one rank's result on 2 and 3 ranks", "[distributed]") {
@@ -178,6 +202,7 @@ TEST_CASE("a dam break with bodies gives one rank's result on 2 and 3 ranks", "[
         std::stoi(text.substr(body_count_begin, body_count_end - body_count_begin));
     UNSCOPED_INFO("body particles that changed rank: " << body_migrants);
     if (ranks == 3) CHECK(body_migrants > 0);
+    CHECK_FALSE(start_read(log).shares);  // the body system needs every wall and body particle
     CHECK(many.run_json.find("\"ranks\": " + std::to_string(ranks)) != std::string::npos);
     // Each rank wrote its part of every frame; the manifest holds no particles of its own.
     const fs::path first_frame = output / "frames" / scree::io::frame_file_name(0);
@@ -295,6 +320,11 @@ TEST_CASE("a dam break without bodies overlaps the exchange and gives one rank's
       // Every exchange but those that may cut again (one in 20) and the first.
       if (name == "water") CHECK(overlapped > steps * 9 / 10);
       if (name == "verlet") CHECK(overlapped == 0);
+      // Without bodies each rank read only its share of particles.bin.
+      const StartRead start = start_read(log);
+      CHECK(start.shares);
+      CHECK(start.total == one.state.size());
+      CHECK(start.largest <= start.total / static_cast<std::size_t>(ranks) + 1);
       REQUIRE(many.index_of_id.size() == one.state.size());
       CHECK(many.step == one.step);
       CHECK(totals(many).fluid == totals(one).fluid);
@@ -305,6 +335,30 @@ TEST_CASE("a dam break without bodies overlaps the exchange and gives one rank's
       CHECK(difference < 2e-6);
     }
   }
+
+  // Restart on 2 ranks from the frames of one rank (each frame one file): each rank reads its
+  // share of the frame's particles and continues to one rank's result.
+  const RunResult one = read_run(work_folder() / "water1");
+  const fs::path continued_folder = work_folder() / "water1then2";
+  fs::remove_all(continued_folder);
+  run_or_fail(solver_command(1, continued_folder, "--max-steps 300", water));
+  std::vector<fs::path> frames;
+  for (const auto& entry : fs::directory_iterator(continued_folder / "frames"))
+    if (entry.path().extension() == ".bin") frames.push_back(entry.path());
+  std::sort(frames.begin(), frames.end());
+  REQUIRE_FALSE(frames.empty());
+  const std::uint64_t resume_step = scree::io::read_frame(frames.back().string()).step;
+  const fs::path log = work_folder() / "water1then2.log";
+  run_or_fail(solver_command(2, continued_folder,
+                             "--restart --max-steps " + std::to_string(600 - resume_step), water) +
+              " 2> " + log.string());
+  const StartRead start = start_read(log);
+  CHECK(start.shares);
+  CHECK(start.largest <= start.total / 2 + 1);
+  const RunResult continued = read_run(continued_folder);
+  CHECK(continued.step == one.step);
+  REQUIRE(continued.index_of_id.size() == one.state.size());
+  CHECK(largest_position_difference(one, continued) < 2e-6);
 }
 
 TEST_CASE("the periodic Taylor-Green vortex gives one rank's result on 2 and 3 ranks",

@@ -3,7 +3,7 @@ scree_add_test(NAME solver_unit_tests LABELS unit
           momentum_conservation_tests.cpp frame_format_tests.cpp case_parameters_tests.cpp
           restart_tests.cpp run_failure_tests.cpp material_table_tests.cpp shifting_tests.cpp
           tensile_correction_tests.cpp candidate_filter_tests.cpp
-          contact_candidates_tests.cpp frame_parts_tests.cpp
+          contact_candidates_tests.cpp frame_parts_tests.cpp frame_range_tests.cpp
           test_particles.cpp
   LIBRARIES scree_solver_app)
 
