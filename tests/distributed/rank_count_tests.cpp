@@ -174,6 +174,13 @@ StartRead start_read(const fs::path& log) {
   return read;
 }
 
+// The ranks' traffic line ("... (N of M overlapped with computation)") from a run's log: N.
+int overlapped_exchanges(const fs::path& log) {
+  std::ifstream log_file(log);
+  return scree::testing::overlapped_exchanges(
+      std::string((std::istreambuf_iterator<char>(log_file)), {}));
+}
+
 }  // namespace
 
 TEST_CASE("a dam break with bodies gives one rank's result on 2 and 3 ranks", "[distributed]") {
@@ -203,6 +210,11 @@ TEST_CASE("a dam break with bodies gives one rank's result on 2 and 3 ranks", "[
     UNSCOPED_INFO("body particles that changed rank: " << body_migrants);
     if (ranks == 3) CHECK(body_migrants > 0);
     CHECK_FALSE(start_read(log).shares);  // the body system needs every wall and body particle
+    // Moving bodies overlap the exchange too: every exchange but the first and those that may
+    // cut again (one in 20).
+    const int overlapped = overlapped_exchanges(log);
+    UNSCOPED_INFO("exchanges overlapped: " << overlapped);
+    CHECK(overlapped > 800 * 9 / 10);
     CHECK(many.run_json.find("\"ranks\": " + std::to_string(ranks)) != std::string::npos);
     // Each rank wrote its part of every frame; the manifest holds no particles of its own.
     const fs::path first_frame = output / "frames" / scree::io::frame_file_name(0);
@@ -273,17 +285,6 @@ TEST_CASE("a dam break with bodies gives one rank's result on 2 and 3 ranks", "[
       CHECK(continued.poses[b][k] == Approx(one.poses[b][k]).margin(1e-6));
   }
 }
-
-namespace {
-
-// The ranks' traffic line ("... (N of M overlapped with computation)") from a run's log: N.
-int overlapped_exchanges(const fs::path& log) {
-  std::ifstream log_file(log);
-  return scree::testing::overlapped_exchanges(
-      std::string((std::istreambuf_iterator<char>(log_file)), {}));
-}
-
-}  // namespace
 
 TEST_CASE("a dam break without bodies overlaps the exchange and gives one rank's result",
           "[distributed]") {

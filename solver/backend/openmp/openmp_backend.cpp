@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -442,11 +443,10 @@ class OpenmpBackend final : public Backend {
     }
   }
 
-  // Whether this step's second half may overlap the next exchange: several ranks, no moving
-  // bodies (their loads need every body particle's second-pass force before any corrector), and
-  // not the exchange that may cut the slabs again (it must see every particle).
+  // Whether this step's second half may overlap the next exchange: several ranks and not the
+  // exchange that may cut the slabs again (it must see every particle).
   bool can_overlap_exchange() const {
-    return exchange_ && !bodies_.moving() && !exchange_->interior().everything;
+    return exchange_ && !exchange_->interior().everything;
   }
 
   // The second pass, the corrector and the checks in two groups, with the next step's exchange
@@ -454,22 +454,44 @@ class OpenmpBackend final : public Backend {
   // within 2 motion_limit_ of the exchange's interior boundaries, or outside the interior, go
   // first and are handed to begin_exchange; the rest (they end the step inside the interior,
   // where the exchange leaves them alone) are computed while the messages travel. The next step
-  // then starts without an exchange.
+  // then starts without an exchange. With moving bodies every body particle's pass comes first:
+  // `advance_bodies` (the loads summed over the ranks, the bodies' step, the members placed at
+  // their end pose) needs all of them before any member is handed over; the members are placed
+  // again after each corrector (which leaves them their density only), and their springs travel.
   void second_half_overlapped(const FluidModel& model, double dt, bool with_shifting,
-                              double check_time, StepReport& report) {
+                              float commit_dt, double check_time, StepReport& report,
+                              const std::function<void()>& advance_bodies) {
     const ExchangeInterior interior = exchange_->interior();
     const double margin = 2.0 * motion_limit_;
     near_cut_.clear();
     inside_.clear();
+    inside_members_.clear();
     for (const std::uint32_t i : owned_) {
       const double c = axis_component(start_position_[i], interior.axis);
-      (c >= interior.lower + margin && c < interior.upper - margin ? inside_ : near_cut_)
-          .push_back(i);
+      if (c < interior.lower + margin || c >= interior.upper - margin) {
+        near_cut_.push_back(i);
+      } else if (advance_bodies && particle_type(state_.kind[i]) == ParticleType::body) {
+        inside_members_.push_back(i);
+      } else {
+        inside_.push_back(i);
+      }
     }
     const auto half_dt = static_cast<float>(0.5 * dt);
     const ParticleSelection near_cut = ParticleSelection::listed(near_cut_);
-    evaluate_rates(model, near_cut, half_dt, -1.0f, &report, with_shifting);
+    const ParticleSelection inside_members = ParticleSelection::listed(inside_members_);
+    evaluate_rates(model, near_cut, half_dt, commit_dt, &report, with_shifting);
+    MemberSprings springs;
+    if (advance_bodies) {
+      evaluate_rates(model, inside_members, half_dt, commit_dt, &report, with_shifting);
+      advance_bodies();
+      if (bodies_.contacts()) {
+        bodies::BodySystem& system = bodies_.system();
+        springs = {system.contacts.data(), system.first_member_id,
+                   static_cast<std::uint32_t>(system.member_count())};
+      }
+    }
     correct(model, near_cut, dt, with_shifting);
+    if (advance_bodies) bodies_.place_particles(bodies_.system().states, state_);
     check_particles(near_cut, check_time, report);
     std::vector<std::uint8_t> stays(state_.size(), 1);
     for (const std::uint32_t i : near_cut_) stays[i] = 0;
@@ -482,7 +504,7 @@ class OpenmpBackend final : public Backend {
       leaving_drop[k] = drop_[i] != 0 || !finite;  // a non-finite one stops the run after the step
     }
     exchange_->begin_exchange(leaving, std::vector<std::uint8_t>(near_cut_.size(), 0), leaving_drop,
-                              {});
+                              springs);
     const ParticleSelection inside = ParticleSelection::listed(inside_);
     const std::int64_t chunk = std::max<std::int64_t>(4096, inside.count / 16);
     for (std::int64_t begin = 0; begin < inside.count; begin += chunk) {
@@ -491,7 +513,13 @@ class OpenmpBackend final : public Backend {
       exchange_->progress_exchange();
     }
     correct(model, inside, dt, with_shifting);
+    if (advance_bodies) {
+      correct(model, inside_members, dt, with_shifting);
+      bodies_.place_particles(bodies_.system().states, state_);
+      check_particles(inside_members, check_time, report);
+    }
     check_particles(inside, check_time, report);
+    inside_.insert(inside_.end(), inside_members_.begin(), inside_members_.end());
     for (const std::uint32_t i : inside_) {
       const double c = axis_component(state_.position[i], interior.axis);
       if (drop_[i] == 0 && std::isfinite(c) && (c < interior.lower || c >= interior.upper)) {
@@ -577,18 +605,11 @@ class OpenmpBackend final : public Backend {
     // The second pass and the corrector skip the halo: its copies are replaced at the next
     // exchange.
     prepare_pass(model, with_shifting);
-    if (can_overlap_exchange()) {
-      second_half_overlapped(model, dt, with_shifting, time + dt, report);
-    } else {
-      evaluate_rates(model, owned_selection(), static_cast<float>(0.5 * dt), commit_dt, &report,
-                     with_shifting);
-      if (moving_bodies) {
-        bodies_.sum_loads(body_half, true, contacts && substeps == 1, fluid_loads, contact_loads);
-        if (!contacts) contact_loads.assign(bodies_.body_count(), BodyLoad{});
-      }
-      correct(model, owned_selection(), dt, with_shifting);
-    }
-    if (moving_bodies) {
+    // The bodies' second half, once every member has its second-pass force: the loads summed
+    // (over the ranks too), the full step (or the DEM sub-steps), the members at the end pose.
+    auto advance_bodies = [&] {
+      bodies_.sum_loads(body_half, true, contacts && substeps == 1, fluid_loads, contact_loads);
+      if (!contacts) contact_loads.assign(bodies_.body_count(), BodyLoad{});
       std::vector<RigidBodyState> body_end;
       if (substeps == 1) {
         if (contacts) bodies_.commit_history();
@@ -605,6 +626,17 @@ class OpenmpBackend final : public Backend {
       bodies_.system().states = body_end;
       bodies_.place_particles(body_end, state_);
       report.dem_substeps = substeps;
+    };
+    if (can_overlap_exchange()) {
+      second_half_overlapped(model, dt, with_shifting, commit_dt, time + dt, report,
+                             moving_bodies ? std::function<void()>(advance_bodies) : nullptr);
+    } else {
+      evaluate_rates(model, owned_selection(), static_cast<float>(0.5 * dt), commit_dt, &report,
+                     with_shifting);
+      if (moving_bodies) advance_bodies();
+      correct(model, owned_selection(), dt, with_shifting);
+      // The corrector leaves the members their density; their motion is the bodies'.
+      if (moving_bodies) bodies_.place_particles(bodies_.system().states, state_);
     }
   }
 
@@ -747,7 +779,7 @@ class OpenmpBackend final : public Backend {
   double reach_ = 0.0;                // interaction radius m (several ranks)
   // Several ranks: this step's owned particles, first-pass list (owned and the halo near the
   // part), the rest of the halo, and the two groups of an overlapped second pass.
-  std::vector<std::uint32_t> owned_, first_pass_, far_halo_, near_cut_, inside_;
+  std::vector<std::uint32_t> owned_, first_pass_, far_halo_, near_cut_, inside_, inside_members_;
   bool exchanged_ahead_ = false;  // the last step's end made this step's exchange
   bool checked_ = false;          // this step's checks are done
   std::vector<std::uint8_t> cell_has_fluid_;
