@@ -288,23 +288,23 @@ def write_report(folders, docs, name="validation", title="Validation", analysis_
         if metric_names:
             out.append("| metric | tolerance | " + " | ".join(f"{r['backend']} {r['resolution']}" for r in case_records) + " |")
             out.append("|---|---|" + "---:|" * len(case_records))
-            for name in metric_names:
-                metric = next(m for m in first["metrics"] if m["name"] == name)
+            for metric_name in metric_names:
+                metric = next(m for m in first["metrics"] if m["name"] == metric_name)
                 cells = []
                 for record in case_records:
-                    found = next((m for m in record.get("metrics", []) if m["name"] == name), None)
+                    found = next((m for m in record.get("metrics", []) if m["name"] == metric_name), None)
                     if found is None:
                         cells.append("-")
                     else:
                         mark = "" if found["pass"] else (" (over)" if found.get("informative") else " **fail**")
                         cells.append(format_value(found["value"]) + mark)
                 informative = " (reported)" if metric.get("informative") else ""
-                out.append(f"| {name}{informative} | {metric['comparison']} {format_value(metric['tolerance'])} "
+                out.append(f"| {metric_name}{informative} | {metric['comparison']} {format_value(metric['tolerance'])} "
                            f"{metric.get('unit', '')} | " + " | ".join(cells) + " |")
             out.append("")
-            for name in metric_names:
-                metric = next(m for m in first["metrics"] if m["name"] == name)
-                out.append(f"* `{name}`: {metric['description']}")
+            for metric_name in metric_names:
+                metric = next(m for m in first["metrics"] if m["name"] == metric_name)
+                out.append(f"* `{metric_name}`: {metric['description']}")
             out.append("")
         extra = [r for r in case_records if r.get("problem")]
         for record in extra:

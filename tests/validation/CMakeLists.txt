@@ -14,3 +14,8 @@ if(TARGET scree-gencase AND TARGET scree-measure AND Python3_Interpreter_FOUND)
             --build ${PROJECT_BINARY_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/quick)
   set_tests_properties(validation_quick PROPERTIES LABELS validation TIMEOUT 1800)
 endif()
+# validation/report.py on made-up records (skipped without matplotlib).
+if(Python3_Interpreter_FOUND)
+  add_test(NAME report_tests COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/report_tests.py)
+  set_tests_properties(report_tests PROPERTIES LABELS unit SKIP_RETURN_CODE 77 TIMEOUT 120)
+endif()
