@@ -101,7 +101,9 @@ std::vector<ResultRecord> run_buoyancy(const Options& options) {
         "Archimedes: a cube of density 500 in water of 1000 floats at a draft of 0.5 side";
     record.title = "Floating cube (density 500): equilibrium draft against Archimedes";
     record.resolution = "side=" + std::to_string(tank.side) + "dp";
-    record.resolution_index = index;
+    // The side in dp orders the runs, so that runs of several --buoyancy-sides calls sort
+    // together by resolution in the report.
+    record.resolution_index = tank.side;
     record.dp = tank.dp;
     const double start = wall_clock();
     const io::CaseData data = cube_in_tank(tank, 500.0);
