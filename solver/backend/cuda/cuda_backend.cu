@@ -141,6 +141,7 @@ class CudaBackend final : public Backend {
   // One GPU per rank: the host's ranks take its devices in turn.
   void join_ranks(RankExchange& exchange, double reach) override {
     exchange_ = &exchange;
+    reach_ = reach;
     motion_limit_ = 0.125 * reach;  // as OpenmpBackend::join_ranks
     const int device = exchange.host_rank() % cuda_device_count();
     SCREE_CUDA_CHECK(cudaSetDevice(device));
@@ -365,13 +366,21 @@ class CudaBackend final : public Backend {
       exchange_->exchange(moving, halo, drop, {});
       timer_.mark("exchange-mpi");
     }
+    // The halo copies beyond reach of the part skip the start pass (OpenmpBackend's far halo):
+    // the particles do not move between here and that pass.
+    const double first_pass_width = reach_ + 2.0 * motion_limit_;
+    for (std::size_t k = 0; k < halo.size(); ++k) {
+      if (halo[k] != cuda::kOwned && !exchange_->near_part(moving.position[k], first_pass_width))
+        halo[k] = cuda::kHaloBeyondReach;
+    }
     // With `everything` the device kept nothing.
     const std::uint32_t offset = interior.everything ? 0 : count_;
     if (interior.everything) count_ = 0;
     reserve(std::size_t{offset} + moving.size());
     staging_.upload(moving, halo, offset, staged_arrays());  // (the arrays may have grown)
     count_ = offset + static_cast<std::uint32_t>(moving.size());
-    halo_count_ = static_cast<std::uint32_t>(std::count(halo.begin(), halo.end(), 1));
+    halo_count_ = static_cast<std::uint32_t>(
+        std::count_if(halo.begin(), halo.end(), [](std::uint8_t h) { return h != cuda::kOwned; }));
     timer_.mark("exchange-upload");
   }
 
@@ -772,9 +781,11 @@ class CudaBackend final : public Backend {
   cuda::CudaRigidBodies bodies_;
   // Several ranks (rank_exchange.hpp, rank_staging.cuh).
   RankExchange* exchange_ = nullptr;
-  double motion_limit_ = 0.0;        // m per step a particle may move
-  std::uint32_t halo_count_ = 0;     // entries of count_ that are halo copies
-  DeviceBuffer<std::uint8_t> halo_;  // 1: a copy of another rank's particle
+  double reach_ = 0.0;            // interaction radius (join_ranks)
+  double motion_limit_ = 0.0;     // m per step a particle may move
+  std::uint32_t halo_count_ = 0;  // entries of count_ that are halo copies
+  // kHaloCopy or kHaloBeyondReach for a copy of another rank's particle (device_particle_view.cuh).
+  DeviceBuffer<std::uint8_t> halo_;
   DeviceBuffer<std::uint8_t> other_halo_, select_scratch_;
   cuda::RankStaging staging_;
   // An overlapped step made the next step's exchange (corrector_overlapped): its result and the

@@ -19,17 +19,27 @@
 
 namespace scree::cuda {
 
+// Values of the halo mask: an owned particle, a halo copy, a halo copy beyond reach of the part.
+inline constexpr std::uint8_t kOwned = 0;
+inline constexpr std::uint8_t kHaloCopy = 1;
+inline constexpr std::uint8_t kHaloBeyondReach = 2;
+
 struct DeviceParticleView {
   const Vector3d* __restrict__ positions;
   const float4* __restrict__ velocity_density;
   const std::uint32_t* __restrict__ kinds;
   TaitEquationOfState equation_of_state;
   const std::uint32_t* __restrict__ ids;
-  // On several ranks (rank_staging.cuh): 1 for the halo copies of other ranks' particles, which
-  // bound no dt and enter no check (null on one rank).
+  // On several ranks (rank_staging.cuh): nonzero for the halo copies of other ranks' particles,
+  // which bound no dt and enter no check (null on one rank); kHaloBeyondReach for those further
+  // than an interaction radius and two motion allowances from the rank's part, whose start pass
+  // no owned particle needs (docs/distributed.md, "Halo").
   const std::uint8_t* __restrict__ halo = nullptr;
 
   __device__ __forceinline__ bool in_halo(std::uint32_t i) const { return halo && halo[i]; }
+  __device__ __forceinline__ bool beyond_reach(std::uint32_t i) const {
+    return halo && halo[i] == kHaloBeyondReach;
+  }
   __device__ __forceinline__ Vector3d position(std::uint32_t i) const { return positions[i]; }
   __device__ __forceinline__ Vector3f velocity(std::uint32_t i) const {
     const float4 packed = velocity_density[i];

@@ -303,7 +303,7 @@ class RankStaging {
     SCREE_CUDA_CHECK_LAUNCH("mark_outgoing_kernel");
   }
 
-  // Step 4: `incoming` (halo[k] = 1 for the halo copies) into entries [offset, offset + size).
+  // Step 4: `incoming` (halo[k] nonzero for the halo copies) into entries [offset, offset + size).
   void upload(const ParticleState& incoming, const std::vector<std::uint8_t>& halo,
               std::uint32_t offset, const StagedArrays& arrays) {
     const std::size_t count = incoming.size();

@@ -135,9 +135,11 @@ __global__ void __launch_bounds__(kBlockSize)
   const std::uint32_t a = blockIdx.x * blockDim.x + threadIdx.x;
   float force = 0.0f;
   float viscous_rate = 0.0f;
-  // Every thread of the block walks (those past the last particle walk nothing): the warps vote.
+  // Every thread of the block walks (those past the last particle, or of the halo beyond reach,
+  // walk nothing and get zero rates, as OpenmpBackend::clear_rates): the warps vote.
+  const bool walks = a < count && !particles.beyond_reach(a);
   const ParticleRates result = compute_fluid_rates_compacted<kShifting, kTensile>(
-      a < count ? a : 0u, a < count, particles, walker, model, kernel, kept.column(threadIdx.x));
+      a < count ? a : 0u, walks, particles, walker, model, kernel, kept.column(threadIdx.x));
   if (a < count) {
     rates[a] = make_float4(result.acceleration.x, result.acceleration.y, result.acceleration.z,
                            result.density_rate);
