@@ -51,10 +51,11 @@ if [[ ${#missing[@]} -gt 0 ]]; then
 fi
 
 export CCACHE_DIR="${CCACHE_DIR:-$root/.cache/ccache}"
+mkdir -p "$build"  # its configure log goes inside, not beside the checkout's files
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DSCREE_FUZZ=ON \
   -DSCREE_WITH_GEOMETRY=OFF -DSCREE_WITH_POSTPROC=OFF -DSCREE_WITH_CUDA=OFF \
-  -DSCREE_TEST_DIRECTORIES=fuzz > "$build.configure.log" || { cat "$build.configure.log"; exit 1; }
+  -DSCREE_TEST_DIRECTORIES=fuzz > "$build/configure.log" || { cat "$build/configure.log"; exit 1; }
 if [[ $ci == 1 ]]; then
   cmake --build "$build" --target scree_fuzz_ci_targets -j "$(nproc)"
 else
