@@ -160,13 +160,7 @@ class OpenmpBackend final : public Backend {
   StepReport step(double time, std::uint64_t step_index) override {
     StepReport report;
     if (exchange_ && !exchanged_ahead_) {
-      bodies::BodySystem& system = bodies_.system();
-      MemberSprings springs;
-      if (bodies_.contacts()) {
-        springs = {system.contacts.data(), system.first_member_id,
-                   static_cast<std::uint32_t>(system.member_count())};
-      }
-      exchange_->exchange(state_, halo_, drop_, springs);
+      exchange_->exchange(state_, halo_, drop_, member_springs());
       drop_.assign(state_.size(), 0);
     }
     exchanged_ahead_ = false;
@@ -443,6 +437,15 @@ class OpenmpBackend final : public Backend {
     }
   }
 
+  // The members' current springs, which travel with a body particle that changes rank (none
+  // without contacts). commit_history swaps the arrays: take them after it.
+  MemberSprings member_springs() {
+    if (!bodies_.contacts()) return {};
+    bodies::BodySystem& system = bodies_.system();
+    return {system.contacts.data(), system.first_member_id,
+            static_cast<std::uint32_t>(system.member_count())};
+  }
+
   // Whether this step's second half may overlap the next exchange: several ranks and not the
   // exchange that may cut the slabs again (it must see every particle).
   bool can_overlap_exchange() const {
@@ -455,9 +458,9 @@ class OpenmpBackend final : public Backend {
   // first and are handed to begin_exchange; the rest (they end the step inside the interior,
   // where the exchange leaves them alone) are computed while the messages travel. The next step
   // then starts without an exchange. With moving bodies every body particle's pass comes first:
-  // `advance_bodies` (the loads summed over the ranks, the bodies' step, the members placed at
-  // their end pose) needs all of them before any member is handed over; the members are placed
-  // again after each corrector (which leaves them their density only), and their springs travel.
+  // `advance_bodies` (the loads summed over the ranks, the bodies' step) needs all of them
+  // before any member is handed over; then every member's corrector (which leaves it only its
+  // density) and their placement at the end pose, and their springs travel.
   void second_half_overlapped(const FluidModel& model, double dt, bool with_shifting,
                               float commit_dt, double check_time, StepReport& report,
                               const std::function<void()>& advance_bodies) {
@@ -480,15 +483,10 @@ class OpenmpBackend final : public Backend {
     const ParticleSelection near_cut = ParticleSelection::listed(near_cut_);
     const ParticleSelection inside_members = ParticleSelection::listed(inside_members_);
     evaluate_rates(model, near_cut, half_dt, commit_dt, &report, with_shifting);
-    MemberSprings springs;
     if (advance_bodies) {
       evaluate_rates(model, inside_members, half_dt, commit_dt, &report, with_shifting);
       advance_bodies();
-      if (bodies_.contacts()) {
-        bodies::BodySystem& system = bodies_.system();
-        springs = {system.contacts.data(), system.first_member_id,
-                   static_cast<std::uint32_t>(system.member_count())};
-      }
+      correct(model, inside_members, dt, with_shifting);
     }
     correct(model, near_cut, dt, with_shifting);
     if (advance_bodies) bodies_.place_particles(bodies_.system().states, state_);
@@ -504,7 +502,7 @@ class OpenmpBackend final : public Backend {
       leaving_drop[k] = drop_[i] != 0 || !finite;  // a non-finite one stops the run after the step
     }
     exchange_->begin_exchange(leaving, std::vector<std::uint8_t>(near_cut_.size(), 0), leaving_drop,
-                              springs);
+                              advance_bodies ? member_springs() : MemberSprings{});
     const ParticleSelection inside = ParticleSelection::listed(inside_);
     const std::int64_t chunk = std::max<std::int64_t>(4096, inside.count / 16);
     for (std::int64_t begin = 0; begin < inside.count; begin += chunk) {
@@ -513,11 +511,7 @@ class OpenmpBackend final : public Backend {
       exchange_->progress_exchange();
     }
     correct(model, inside, dt, with_shifting);
-    if (advance_bodies) {
-      correct(model, inside_members, dt, with_shifting);
-      bodies_.place_particles(bodies_.system().states, state_);
-      check_particles(inside_members, check_time, report);
-    }
+    check_particles(inside_members, check_time, report);
     check_particles(inside, check_time, report);
     inside_.insert(inside_.end(), inside_members_.begin(), inside_members_.end());
     for (const std::uint32_t i : inside_) {
@@ -606,7 +600,8 @@ class OpenmpBackend final : public Backend {
     // exchange.
     prepare_pass(model, with_shifting);
     // The bodies' second half, once every member has its second-pass force: the loads summed
-    // (over the ranks too), the full step (or the DEM sub-steps), the members at the end pose.
+    // (over the ranks too), the full step (or the DEM sub-steps). The members are placed at the
+    // end pose after their corrector, which leaves them only their density.
     auto advance_bodies = [&] {
       bodies_.sum_loads(body_half, true, contacts && substeps == 1, fluid_loads, contact_loads);
       if (!contacts) contact_loads.assign(bodies_.body_count(), BodyLoad{});
@@ -624,7 +619,6 @@ class OpenmpBackend final : public Backend {
       }
       wrap_body_centres(body_end);
       bodies_.system().states = body_end;
-      bodies_.place_particles(body_end, state_);
       report.dem_substeps = substeps;
     };
     if (can_overlap_exchange()) {
@@ -635,7 +629,6 @@ class OpenmpBackend final : public Backend {
                      with_shifting);
       if (moving_bodies) advance_bodies();
       correct(model, owned_selection(), dt, with_shifting);
-      // The corrector leaves the members their density; their motion is the bodies'.
       if (moving_bodies) bodies_.place_particles(bodies_.system().states, state_);
     }
   }
