@@ -41,7 +41,9 @@ missing=$(ldd "$build/solver/scree-solver" "$tools/scree-gencase" | grep "not fo
 
 if [ "${SCREE_BENCH_TESTS:-1}" != 0 ]; then
   "$tools/scree-gencase" cases/dambreak3d/case.xml "$work/cases/dambreak3d" --dp 0.02 --quiet &&
-    "$tools/scree-gencase" cases/hydrostatic2d/case.xml "$work/cases/hydrostatic2d" --quiet ||
+    "$tools/scree-gencase" cases/hydrostatic2d/case.xml "$work/cases/hydrostatic2d" --quiet &&
+    "$tools/scree-gencase" tests/distributed/dambreak_bodies.xml "$work/cases/dambreak_bodies" \
+      --no-preview --quiet ||
     status=1
   for test in gpu_memory_tests gpu_body_parity_tests gpu_parity_tests; do
     echo "== $test"

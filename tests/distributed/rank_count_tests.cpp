@@ -19,6 +19,7 @@
 #include "solver/io/frame.hpp"
 #include "solver/io/frame_parts.hpp"
 #include "solver/physics/particle_kind.hpp"
+#include "tests/distributed/body_pose_rows.hpp"
 #include "tests/distributed/traffic_line.hpp"
 
 namespace fs = std::filesystem;
@@ -87,21 +88,7 @@ RunResult read_run(const fs::path& output) {
   result.time = frame.time;
   result.step = frame.step;
   for (std::size_t i = 0; i < result.state.size(); ++i) result.index_of_id[result.state.id[i]] = i;
-  std::ifstream poses(output / "body_poses.csv");
-  std::string line;
-  std::getline(poses, line);
-  std::map<int, std::vector<double>> last_row;
-  while (std::getline(poses, line)) {
-    std::replace(line.begin(), line.end(), ',', ' ');
-    std::istringstream fields(line);
-    double time = 0.0;
-    int body = 0;
-    fields >> time >> body;
-    std::vector<double> values(10);
-    for (double& value : values) fields >> value;
-    last_row[body] = values;
-  }
-  for (const auto& [body, values] : last_row) result.poses.push_back(values);
+  result.poses = scree::testing::last_body_poses(output / "body_poses.csv");
   std::ifstream json(output / "run.json");
   result.run_json.assign(std::istreambuf_iterator<char>(json), {});
   return result;
@@ -202,11 +189,7 @@ TEST_CASE("a dam break with bodies gives one rank's result on 2 and 3 ranks", "[
     // The traffic line: body particles changed rank on 3 ranks (the second pine cube crosses).
     std::ifstream log_file(log);
     const std::string text((std::istreambuf_iterator<char>(log_file)), {});
-    const auto body_count_end = text.rfind(" body particles)");
-    REQUIRE(body_count_end != std::string::npos);
-    const auto body_count_begin = text.rfind('(', body_count_end) + 1;
-    const int body_migrants =
-        std::stoi(text.substr(body_count_begin, body_count_end - body_count_begin));
+    const int body_migrants = scree::testing::body_migrants(text);
     UNSCOPED_INFO("body particles that changed rank: " << body_migrants);
     if (ranks == 3) CHECK(body_migrants > 0);
     CHECK_FALSE(start_read(log).shares);  // the body system needs every wall and body particle

@@ -1,5 +1,6 @@
-// The ranks' traffic line of a solver log ("... (N of M overlapped with computation)",
-// MpiRankExchange::describe): N, for the tests of CPU and GPU ranks.
+// The ranks' traffic line of a solver log (MpiRankExchange::describe), for the tests of CPU and
+// GPU ranks: N of "... (N of M overlapped with computation)" and of "... changed rank (N body
+// particles)".
 #pragma once
 
 #include <catch2/catch.hpp>
@@ -13,6 +14,13 @@ inline int overlapped_exchanges(const std::string& log) {
   const auto of = log.rfind(" of ", end);
   const auto begin = log.rfind('(', of) + 1;
   return std::stoi(log.substr(begin, of - begin));
+}
+
+inline int body_migrants(const std::string& log) {
+  const auto end = log.rfind(" body particles)");
+  REQUIRE(end != std::string::npos);
+  const auto begin = log.rfind('(', end) + 1;
+  return std::stoi(log.substr(begin, end - begin));
 }
 
 }  // namespace scree::testing

@@ -1,10 +1,13 @@
 // The CUDA backend on several ranks (rank_staging.cuh): the 3D dam break on one GPU rank and,
 // through an MPI launcher, on two and three GPU ranks (sharing the GPUs there are) gives the
 // same particles, mass and momentum, and the same positions to round-off; a restart from 2-rank
-// frames on 3 ranks continues alike.
+// frames on 3 ranks continues alike. Likewise the dam break with three moving cubes across the
+// cuts of tests/distributed/dambreak_bodies.xml (body loads summed over the ranks, springs
+// handed over with the body particles that change rank).
 // Needs a GPU, an MPI launcher ($SCREE_MPIEXEC, else mpiexec on the PATH) and a scree-solver
-// built with MPI ($SCREE_GPU_RANK_SOLVER, else this build's); the case comes from
-// $SCREE_GPU_CASES/dambreak3d (bench/gpu/run.sh makes it at dp 0.02).
+// built with MPI ($SCREE_GPU_RANK_SOLVER, else this build's); the cases come from
+// $SCREE_GPU_CASES/dambreak3d and $SCREE_GPU_CASES/dambreak_bodies (bench/gpu/run.sh makes them,
+// the first at dp 0.02).
 #include <catch2/catch.hpp>
 #include <cstdlib>
 #include <filesystem>
@@ -17,6 +20,7 @@
 #include "solver/io/case_directory.hpp"
 #include "solver/io/frame.hpp"
 #include "solver/physics/particle_kind.hpp"
+#include "tests/distributed/body_pose_rows.hpp"
 #include "tests/distributed/traffic_line.hpp"
 
 namespace fs = std::filesystem;
@@ -55,10 +59,12 @@ const fs::path& work_folder() {
   return folder;
 }
 
-fs::path case_folder() {
+fs::path case_folder(const std::string& name = "dambreak3d") {
   const std::string cases = environment("SCREE_GPU_CASES", "");
-  if (cases.empty()) FAIL("set SCREE_GPU_CASES to a folder holding dambreak3d (bench/gpu/run.sh)");
-  return fs::path(cases) / "dambreak3d";
+  if (cases.empty()) FAIL("set SCREE_GPU_CASES to a folder holding " + name + " (bench/gpu/run.sh)");
+  const fs::path folder = fs::path(cases) / name;
+  if (!fs::exists(folder / "parameters.txt")) FAIL(folder.string() + " holds no case");
+  return folder;
 }
 
 int run(int ranks, const fs::path& output, const std::string& extra,
@@ -153,4 +159,53 @@ TEST_CASE("GPU ranks: a 3D dam break on 2 and 3 ranks gives one rank's result", 
   const scree::ParticleState continued = last_frame(restarted, step);
   CHECK(step == step_one);
   check_same_run(one, continued, dp);
+}
+
+TEST_CASE("GPU ranks: a dam break with moving bodies across the cuts gives one rank's result",
+          "[gpu][ranks]") {
+  if (skip_without_ranks("GPU ranks with bodies")) return;
+  const fs::path case_directory = case_folder("dambreak_bodies");
+  const double dp = scree::io::read_case_directory(case_directory.string()).parameters.dp;
+  // 800 steps (as rank_count_tests on CPU ranks): the water carries the pine cubes downstream, the
+  // last across the second cut of 3 ranks, while the granite cube rests on wall particles of two
+  // slabs.
+  const std::string steps = "--max-steps 800";
+  const fs::path single = work_folder() / "bodies1";
+  REQUIRE(run(1, single, steps, case_directory) == 0);
+  std::uint64_t step_one = 0;
+  const scree::ParticleState one = last_frame(single, step_one);
+  const auto poses_one = scree::testing::last_body_poses(single / "body_poses.csv");
+  REQUIRE(poses_one.size() == 3);
+  auto check_poses = [&](const fs::path& output) {
+    const auto poses = scree::testing::last_body_poses(output / "body_poses.csv");
+    REQUIRE(poses.size() == 3);
+    for (std::size_t b = 0; b < 3; ++b) {
+      for (int k = 0; k < 3; ++k) CHECK(poses[b][k] == Approx(poses_one[b][k]).margin(1e-3 * dp));
+      for (int k = 3; k < 7; ++k) CHECK(poses[b][k] == Approx(poses_one[b][k]).margin(1e-4));
+    }
+  };
+  for (int ranks : {2, 3}) {
+    INFO(ranks << " ranks");
+    const fs::path output = work_folder() / ("bodies" + std::to_string(ranks));
+    REQUIRE(run(ranks, output, steps, case_directory) == 0);
+    const std::string log = log_of(output);
+    UNSCOPED_INFO(log);
+    const int body_migrants = scree::testing::body_migrants(log);
+    UNSCOPED_INFO("body particles that changed rank: " << body_migrants);
+    if (ranks == 3) CHECK(body_migrants > 0);
+    std::uint64_t step = 0;
+    const scree::ParticleState many = last_frame(output, step);
+    CHECK(step == step_one);
+    check_same_run(one, many, dp);
+    check_poses(output);
+  }
+  // Restart on another rank count (the springs gathered into the frame and handed out again).
+  const fs::path restarted = work_folder() / "bodies2then3";
+  REQUIRE(run(2, restarted, "--max-steps 400", case_directory) == 0);
+  REQUIRE(run(3, restarted, "--restart --max-steps 400", case_directory) == 0);
+  std::uint64_t step = 0;
+  const scree::ParticleState continued = last_frame(restarted, step);
+  CHECK(step == step_one);
+  check_same_run(one, continued, dp);
+  check_poses(restarted);
 }

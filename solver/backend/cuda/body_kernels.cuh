@@ -5,7 +5,9 @@
 // rigid_body_half_state and rigid_body_full_step (one thread per body), wrap_or_check_axis and
 // check_particle. The per-body force and torque sums are a segmented reduction: one warp per body
 // over its contiguous members [member_begin[b], member_begin[b+1]), in double, as the CPU sums
-// them.
+// them. On several ranks (rank_exchange.hpp) a rank evaluates and sums only the members it owns
+// (those in its halo are present, placed and touched, but another rank's), and the per-body sums
+// are combined over the ranks between the sum kernels and their finish kernels.
 #pragma once
 
 #include <cstdint>
@@ -30,6 +32,14 @@ struct MemberArrays {
   float* __restrict__ contact_weight = nullptr;
   float* __restrict__ near_weight = nullptr;  // pairs within 2 dp (count_dem_contacts)
   std::uint32_t count = 0;
+  // Several ranks: 1 for the members this rank owns (member_slots_kernel); null on one rank.
+  const std::uint8_t* __restrict__ owned = nullptr;
+
+  __device__ __forceinline__ bool is_owned(std::uint32_t m) const { return !owned || owned[m]; }
+  // Present here and this rank's: its contacts and forces are evaluated and summed here.
+  __device__ __forceinline__ bool evaluated(std::uint32_t m) const {
+    return slot[m] != kNoSlot && is_owned(m);
+  }
 };
 
 // Per body.
@@ -71,7 +81,7 @@ __global__ void __launch_bounds__(kBlockSize)
   const std::uint32_t m = blockIdx.x * blockDim.x + threadIdx.x;
   if (m > members.count) return;
   std::uint32_t count = 0;
-  if (m < members.count && members.slot[m] != kNoSlot) {
+  if (m < members.count && members.evaluated(m)) {
     for_each_contact_candidate(members.slot[m], particles, walker, model,
                                [&](std::uint32_t, std::uint8_t) { ++count; });
   }
@@ -94,6 +104,10 @@ __global__ void __launch_bounds__(kBlockSize)
   if (m >= members.count || total > candidates.capacity) return;
   const std::uint32_t slot = members.slot[m];
   if (slot == kNoSlot) return;
+  // Every member here is checked against the margin (place_members_kernel), its rows only when
+  // it is evaluated here (candidate_count_kernel counted none for the others).
+  candidates.built_at[m] = particles.position(slot);
+  if (!members.is_owned(m)) return;
   std::uint32_t next = candidates.begin[m];
   for_each_contact_candidate(slot, particles, walker, model,
                              [&](std::uint32_t j, std::uint8_t image) {
@@ -101,18 +115,22 @@ __global__ void __launch_bounds__(kBlockSize)
                                candidates.images[next] = image;
                                ++next;
                              });
-  candidates.built_at[m] = particles.position(slot);
 }
 
-// After each sort: member -> particle slot (the slots were set to kNoSlot before).
+// After each sort: member -> particle slot (the slots were set to kNoSlot before) and, on several
+// ranks (`halo` and `owned` not null; `owned` was cleared), which members this rank owns.
 __global__ void member_slots_kernel(const std::uint32_t* __restrict__ kinds,
                                     const std::uint32_t* __restrict__ ids, std::uint32_t count,
                                     std::uint32_t first_member_id, std::uint32_t member_count,
-                                    std::uint32_t* __restrict__ slots) {
+                                    std::uint32_t* __restrict__ slots,
+                                    const std::uint8_t* __restrict__ halo,
+                                    std::uint8_t* __restrict__ owned) {
   const std::uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i >= count || particle_type(kinds[i]) != ParticleType::body) return;
   const std::uint32_t member = ids[i] - first_member_id;
-  if (member < member_count) slots[member] = i;
+  if (member >= member_count) return;
+  slots[member] = i;
+  if (owned) owned[member] = halo[i] == kOwned ? 1 : 0;
 }
 
 // The first half of every contact evaluation, one thread per member: its contact weights alone
@@ -125,7 +143,7 @@ __global__ void __launch_bounds__(kBlockSize)
   if (m >= members.count) return;
   const std::uint32_t slot = members.slot[m];
   DemContactCount count;
-  if (slot != kNoSlot) {
+  if (members.evaluated(m)) {
     count = *candidates.valid ? count_dem_contacts(slot, particles, candidates.walker(m), model)
                               : count_dem_contacts(slot, particles, walker, model);
   }
@@ -157,7 +175,7 @@ __global__ void __launch_bounds__(kBlockSize)
   float time_step = 3.0e38f;
   if (m < members.count) {
     const std::uint32_t slot = members.slot[m];
-    if (slot == kNoSlot) {  // the particle left the run
+    if (!members.evaluated(m)) {  // the particle left the run, or another rank owns it
       if (rates) members.fluid_force[m] = {0.0f, 0.0f, 0.0f};
       if (contacts) {
         members.contact_force[m] = {0.0f, 0.0f, 0.0f};
@@ -207,13 +225,28 @@ __device__ __forceinline__ Vector3d warp_sum(const Vector3d& value) {
 }
 
 // One warp per body: the member forces of the bodies posed at `states` (torque arms from the
-// offsets) summed into the fluid and contact loads; with contacts also the contact weight and
-// the mass per contact of the next evaluation (OpenmpRigidBodies::sum_loads).
+// offsets) summed, in double, into `sums` (kLoadSums per body: fluid force, fluid torque, contact
+// force, contact torque, contact weight); body_loads_finish_kernel makes the loads of them, after
+// the ranks have added theirs (OpenmpRigidBodies::sum_loads). Only the members this rank owns
+// count.
 constexpr int kBodiesPerBlock = kBlockSize / 32;
+constexpr int kLoadSums = 13;
+constexpr int kMassSums = 2;
+
+__device__ __forceinline__ void store_sum(double* sums, int k, const Vector3d& value) {
+  sums[k] = value.x;
+  sums[k + 1] = value.y;
+  sums[k + 2] = value.z;
+}
+
+__device__ __forceinline__ Vector3d load_sum(const double* sums, int k) {
+  return {sums[k], sums[k + 1], sums[k + 2]};
+}
 
 __global__ void __launch_bounds__(kBlockSize)
     body_loads_kernel(const RigidBodyState* __restrict__ states, MemberArrays members,
-                      BodyArrays bodies, bool with_fluid, bool with_contacts) {
+                      BodyArrays bodies, bool with_fluid, bool with_contacts,
+                      double* __restrict__ sums) {
   const std::uint32_t b = blockIdx.x * kBodiesPerBlock + threadIdx.x / 32;
   const int lane = threadIdx.x % 32;
   if (b >= bodies.count) return;  // whole warps leave together
@@ -223,6 +256,7 @@ __global__ void __launch_bounds__(kBlockSize)
   double weight = 0.0;
   const std::uint32_t end = bodies.member_begin[b + 1];
   for (std::uint32_t m = bodies.member_begin[b] + lane; m < end; m += 32) {
+    if (!members.is_owned(m)) continue;  // another rank's
     const Vector3d arm = member_arm(orientation, members.offsets[m]);
     if (with_fluid) {
       const Vector3d force = to_double(members.fluid_force[m]);
@@ -236,45 +270,76 @@ __global__ void __launch_bounds__(kBlockSize)
       weight += members.contact_weight[m];
     }
   }
+  double* sum = sums + static_cast<std::size_t>(kLoadSums) * b;
   if (with_fluid) {
     fluid_force = warp_sum(fluid_force);
     fluid_torque = warp_sum(fluid_torque);
-    if (lane == 0) bodies.fluid_load[b] = {fluid_force, fluid_torque};
+    if (lane == 0) {
+      store_sum(sum, 0, fluid_force);
+      store_sum(sum, 3, fluid_torque);
+    }
   }
   if (with_contacts) {
     contact_force = warp_sum(contact_force);
     contact_torque = warp_sum(contact_torque);
     weight = warp_sum(weight);
     if (lane == 0) {
-      bodies.contact_load[b] = {contact_force, contact_torque};
-      bodies.contact_weight[b] = static_cast<float>(weight);
-      bodies.mass_per_contact[b] = body_mass_per_contact(bodies.inertia[b].mass, weight);
+      store_sum(sum, 6, contact_force);
+      store_sum(sum, 9, contact_torque);
+      sum[12] = weight;
     }
   }
 }
 
-// One warp per body: the contact and near weights of its members summed, and the masses per
-// contact from them (OpenmpRigidBodies::update_masses_per_contact).
+// One thread per body: the loads from body_loads_kernel's sums; with contacts also the contact
+// weight and the mass per contact of the next evaluation.
+__global__ void body_loads_finish_kernel(const double* __restrict__ sums, BodyArrays bodies,
+                                         bool with_fluid, bool with_contacts) {
+  const std::uint32_t b = blockIdx.x * blockDim.x + threadIdx.x;
+  if (b >= bodies.count) return;
+  const double* sum = sums + static_cast<std::size_t>(kLoadSums) * b;
+  if (with_fluid) bodies.fluid_load[b] = {load_sum(sum, 0), load_sum(sum, 3)};
+  if (with_contacts) {
+    const double weight = sum[12];
+    bodies.contact_load[b] = {load_sum(sum, 6), load_sum(sum, 9)};
+    bodies.contact_weight[b] = static_cast<float>(weight);
+    bodies.mass_per_contact[b] = body_mass_per_contact(bodies.inertia[b].mass, weight);
+  }
+}
+
+// One warp per body: the contact and near weights of the members this rank owns summed into
+// `sums` (kMassSums per body); body_masses_finish_kernel makes the masses per contact of them
+// (OpenmpRigidBodies::update_masses_per_contact).
 __global__ void __launch_bounds__(kBlockSize)
-    body_masses_kernel(MemberArrays members, BodyArrays bodies) {
+    body_masses_kernel(MemberArrays members, BodyArrays bodies, double* __restrict__ sums) {
   const std::uint32_t b = blockIdx.x * kBodiesPerBlock + threadIdx.x / 32;
   const int lane = threadIdx.x % 32;
   if (b >= bodies.count) return;  // whole warps leave together
   double weight = 0.0, near = 0.0;
   const std::uint32_t end = bodies.member_begin[b + 1];
   for (std::uint32_t m = bodies.member_begin[b] + lane; m < end; m += 32) {
+    if (!members.is_owned(m)) continue;
     weight += members.contact_weight[m];
     near += members.near_weight[m];
   }
   weight = warp_sum(weight);
   near = warp_sum(near);
   if (lane == 0) {
-    const double mass = bodies.inertia[b].mass;
-    bodies.contact_weight[b] = static_cast<float>(weight);
-    bodies.near_weight[b] = static_cast<float>(near);
-    bodies.mass_per_contact[b] = body_mass_per_contact(mass, weight);
-    bodies.time_step_mass[b] = body_mass_per_contact(mass, near);
+    sums[kMassSums * static_cast<std::size_t>(b)] = weight;
+    sums[kMassSums * static_cast<std::size_t>(b) + 1] = near;
   }
+}
+
+__global__ void body_masses_finish_kernel(const double* __restrict__ sums, BodyArrays bodies) {
+  const std::uint32_t b = blockIdx.x * blockDim.x + threadIdx.x;
+  if (b >= bodies.count) return;
+  const double weight = sums[kMassSums * static_cast<std::size_t>(b)];
+  const double near = sums[kMassSums * static_cast<std::size_t>(b) + 1];
+  const double mass = bodies.inertia[b].mass;
+  bodies.contact_weight[b] = static_cast<float>(weight);
+  bodies.near_weight[b] = static_cast<float>(near);
+  bodies.mass_per_contact[b] = body_mass_per_contact(mass, weight);
+  bodies.time_step_mass[b] = body_mass_per_contact(mass, near);
 }
 
 // One thread per body: the half state of a symplectic (sub-)step from `start` with the loads of
@@ -331,12 +396,34 @@ __global__ void place_members_kernel(const RigidBodyState* __restrict__ states,
   const float density = velocity_density[slot].w;
   Vector3f velocity = pose.velocity;
   ParticleStatus status = ParticleStatus::ok;
-  if (check) status = check_particle(limits, kind, position, velocity, density);
+  // The owner checks its members (a halo copy's status is its owner's to report).
+  const bool checked = check && members.is_owned(m);
+  if (checked) status = check_particle(limits, kind, position, velocity, density);
   positions[slot] = position;
   velocity_density[slot] = make_float4(velocity.x, velocity.y, velocity.z, density);
   if (*candidates.valid && !within_candidate_margin(position, candidates.built_at[m], dp))
     *candidates.valid = 0u;
-  if (check) record_status(status, slot, flags, counters);
+  if (checked) record_status(status, slot, flags, counters);
+}
+
+// Several ranks: the springs of the listed members (kContactCapacity records each) into a packed
+// array, one thread per record, and back (CudaRigidBodies::move_springs).
+__global__ void gather_springs_kernel(const ContactRecord* __restrict__ history,
+                                      const std::uint32_t* __restrict__ members, std::size_t count,
+                                      ContactRecord* __restrict__ packed) {
+  const std::size_t r = static_cast<std::size_t>(blockIdx.x) * blockDim.x + threadIdx.x;
+  if (r >= count * kContactCapacity) return;
+  const std::size_t member = members[r / kContactCapacity];
+  packed[r] = history[member * kContactCapacity + r % kContactCapacity];
+}
+
+__global__ void scatter_springs_kernel(const ContactRecord* __restrict__ packed,
+                                       const std::uint32_t* __restrict__ members, std::size_t count,
+                                       ContactRecord* __restrict__ history) {
+  const std::size_t r = static_cast<std::size_t>(blockIdx.x) * blockDim.x + threadIdx.x;
+  if (r >= count * kContactCapacity) return;
+  const std::size_t member = members[r / kContactCapacity];
+  history[member * kContactCapacity + r % kContactCapacity] = packed[r];
 }
 
 }  // namespace scree::cuda

@@ -130,11 +130,6 @@ class CudaBackend final : public Backend {
           "follows its predictor and corrector); change StepAlgorithm or set "
           "RigidAlgorithm=\"fixed\"");
     }
-    if (exchange_ && system.body_count() > 0 && system.algorithm != bodies::RigidAlgorithm::fixed) {
-      throw std::runtime_error(
-          "moving rigid bodies on several GPU ranks are not supported: run the case on one GPU "
-          "(without mpirun) or on CPU ranks (--backend cpu)");
-    }
     bodies_.load(system, settings_.grid.period);
   }
 
@@ -145,8 +140,14 @@ class CudaBackend final : public Backend {
     motion_limit_ = 0.125 * reach;  // as OpenmpBackend::join_ranks
     const int device = exchange.host_rank() % cuda_device_count();
     SCREE_CUDA_CHECK(cudaSetDevice(device));
+    bodies_.join_ranks(exchange);
   }
-  void store_bodies(bodies::BodySystem& system) const override { bodies_.store(system); }
+  // On several ranks every rank moves every body alike; the springs come from their owners.
+  void store_bodies(bodies::BodySystem& system) const override {
+    if (bodies_.body_count() == 0) return;
+    bodies_.store(system);
+    if (exchange_) exchange_->gather_springs(system.contacts, bodies_.owned_members());
+  }
 
   void store(ParticleState& state) const override {
     store_part(state);
@@ -363,7 +364,11 @@ class CudaBackend final : public Backend {
       timer_.mark("exchange-download");
       halo.assign(moving.size(), 0);
       const std::vector<std::uint8_t> drop(moving.size(), 0);
-      exchange_->exchange(moving, halo, drop, {});
+      // The springs of the body particles handed over travel with them (moving bodies do not
+      // overlap the exchange, so this is the only path they take).
+      const MemberSprings springs = bodies_.springs_for_exchange(moving);
+      exchange_->exchange(moving, halo, drop, springs);
+      bodies_.springs_after_exchange(moving, halo);
       timer_.mark("exchange-mpi");
     }
     // The halo copies beyond reach of the part skip the start pass (OpenmpBackend's far halo):
@@ -425,6 +430,7 @@ class CudaBackend final : public Backend {
       order = values.Current();
     } else {
       SCREE_CUDA_CHECK(cudaMemset(cell_begin_.data(), 0, cell_begin_.bytes()));
+      if (bodies_.moving()) bodies_.index_members(kind_.data(), id_.data(), 0, halo_or_null());
       return;
     }
     timer_.mark("sort");
@@ -455,7 +461,7 @@ class CudaBackend final : public Backend {
     }
     count_ = kept;
     if (kept > 0) SCREE_CUDA_CHECK(cudaMemsetAsync(flags_.data(), 0, kept));
-    if (bodies_.moving()) bodies_.index_members(kind_.data(), id_.data(), count_);
+    if (bodies_.moving()) bodies_.index_members(kind_.data(), id_.data(), count_, halo_or_null());
     timer_.mark("reorder");
   }
 
@@ -649,7 +655,9 @@ class CudaBackend final : public Backend {
   // particles leave their fluid force), with one sub-step the DEM there and the full body step;
   // otherwise the sub-steps, each a half state, a DEM pass, a commit of the springs and a full
   // step with the fluid's load held at its half-step value. Last the body particles are placed
-  // at the end state and checked.
+  // at the end state and checked. On several ranks the time-step bounds and the per-body sums
+  // are combined over the ranks, and a rank that holds no particle for a while still takes part
+  // in every sum (its particle kernels are skipped).
   template <bool kTensile, class Kernel>
   void advance_with_bodies(const FluidModel& model, const Kernel& kernel, double time,
                            StepReport& report) {
@@ -657,19 +665,23 @@ class CudaBackend final : public Backend {
     const cuda::StepCounters initial = cuda::initial_step_counters(count_);
     SCREE_CUDA_CHECK(
         cudaMemcpyAsync(counters_.data(), &initial, sizeof(initial), cudaMemcpyHostToDevice));
-    if (count_ == 0) {
+    if (count_ == 0 && !exchange_) {
       choose_time_step(settings_, {}, time, report);
       return;
     }
     const CellNeighbourWalker walker{settings_.grid, cell_begin_.data()};
+    const bool particles = count_ > 0;
     const unsigned int blocks = cuda::block_count(count_);
     const bool contacts = bodies_.contacts();
     const float body_particle_mass = model.boundary_particle_mass;
     const Vector3d gravity = to_double(model.gravity);
-    cuda::rates_kernel<Kernel, false, kTensile>
-        <<<blocks, cuda::kBlockSize>>>(view(position_, velocity_density_), walker, model, kernel,
-                                       count_, other_velocity_density_.data(), counters_.data());
-    SCREE_CUDA_CHECK_LAUNCH("rates_kernel");
+    if (particles) {
+      cuda::rates_kernel<Kernel, false, kTensile>
+          <<<blocks, cuda::kBlockSize>>>(view(position_, velocity_density_), walker, model,
+                                         kernel, count_, other_velocity_density_.data(),
+                                         counters_.data());
+      SCREE_CUDA_CHECK_LAUNCH("rates_kernel");
+    }
     bodies_.start_pass(view(position_, velocity_density_), walker, other_velocity_density_.data(),
                        body_particle_mass, counters_.data());
     cuda::StepCounters maxima{};
@@ -677,37 +689,42 @@ class CudaBackend final : public Backend {
     bodies_.fit_candidates(maxima.contact_candidates, view(position_, velocity_density_), walker,
                            counters_.data());
     timer_.mark("rates");
-    double dt = choose_time_step(settings_, {maxima.maximum_force, maxima.maximum_viscous_rate},
-                                 time, report);
+    double dt = choose_time_step(settings_, combined(maxima), time, report);
     int substeps = 1;
     if (contacts) {
+      double contact_time_step = maxima.minimum_contact_time_step;
+      if (exchange_) exchange_->minimum(&contact_time_step, 1);
       const double limited =
-          dem_substep_plan(dt, maxima.minimum_contact_time_step, bodies_.substeps_max(), substeps);
+          dem_substep_plan(dt, contact_time_step, bodies_.substeps_max(), substeps);
       if (limited != dt) report.time_step = limited;
       dt = limited;
     }
+    check_motion_within_halo(dt);
     bodies_.sum_loads(Pose::start, true, contacts);
     const float rho0 = model.equation_of_state.reference_density;
-    cuda::symplectic_predictor_kernel<<<blocks, cuda::kBlockSize>>>(
-        position_.data(), velocity_density_.data(), kind_.data(), count_, dt, rho0,
-        other_position_.data(), other_velocity_density_.data());
-    SCREE_CUDA_CHECK_LAUNCH("symplectic_predictor_kernel");
+    if (particles) {
+      cuda::symplectic_predictor_kernel<<<blocks, cuda::kBlockSize>>>(
+          position_.data(), velocity_density_.data(), kind_.data(), count_, dt, rho0,
+          other_position_.data(), other_velocity_density_.data());
+      SCREE_CUDA_CHECK_LAUNCH("symplectic_predictor_kernel");
+    }
     bodies_.half_state(Pose::start, Pose::half, gravity, dt);
     bodies_.place(Pose::half, kind_.data(), limits_, false, other_position_.data(),
                   other_velocity_density_.data(), flags_.data(), counters_.data());
     timer_.mark("predictor");
-    if (model.shifting.mode != ShiftingMode::none) {
+    if (particles && model.shifting.mode != ShiftingMode::none) {
       cuda::corrector_kernel<Kernel, true, true, kTensile><<<blocks, cuda::kBlockSize>>>(
           view(other_position_, other_velocity_density_), walker, model, kernel, count_, dt,
           limits_, position_.data(), velocity_density_.data(), flags_.data(), counters_.data(),
           bodies_.coupling(body_particle_mass));
-    } else {
+      SCREE_CUDA_CHECK_LAUNCH("corrector_kernel");
+    } else if (particles) {
       cuda::corrector_kernel<Kernel, true, false, kTensile><<<blocks, cuda::kBlockSize>>>(
           view(other_position_, other_velocity_density_), walker, model, kernel, count_, dt,
           limits_, position_.data(), velocity_density_.data(), flags_.data(), counters_.data(),
           bodies_.coupling(body_particle_mass));
+      SCREE_CUDA_CHECK_LAUNCH("corrector_kernel");
     }
-    SCREE_CUDA_CHECK_LAUNCH("corrector_kernel");
     // The half state's count pass (as the CPU's compute_rates opens with it); with one sub-step
     // its contacts are the step's (the DEM reads the half state, which the corrector left
     // untouched).

@@ -1,8 +1,10 @@
 // The rigid bodies of the CUDA backend: the device copy of the BodySystem (body states, inertia,
 // materials, mass per contact, pair table, wall normals, member offsets, contact springs in and
 // out), the member -> slot map, the per-member forces, and the launches of body_kernels.cuh in
-// the order OpenmpRigidBodies and OpenmpBackend::step_symplectic take them. Included by
-// cuda_backend.cu only.
+// the order OpenmpRigidBodies and OpenmpBackend::step_symplectic take them. On several ranks
+// (rank_exchange.hpp) it also keeps which members this rank owns, adds the per-body sums of every
+// rank between the sum and finish kernels, and hands the springs of the body particles that
+// change rank to the exchange and back. Included by cuda_backend.cu only.
 #pragma once
 
 #include <cuda_runtime.h>
@@ -17,6 +19,7 @@
 #include "solver/backend/cuda/body_kernels.cuh"
 #include "solver/backend/cuda/cuda_backend.hpp"
 #include "solver/backend/cuda/device_buffer.hpp"
+#include "solver/backend/rank_exchange.hpp"
 #include "solver/bodies/body_system.hpp"
 
 namespace scree::cuda {
@@ -35,10 +38,14 @@ inline constexpr std::size_t kBytesPerMember =
     kInitialCandidatesPerMember * kBytesPerCandidate;
 inline constexpr std::size_t kBytesPerBody =
     4 * sizeof(RigidBodyState) /* start, half, end, sub-step */ + sizeof(RigidBodyInertia) +
-    2 * sizeof(BodyLoad) + 5 * sizeof(float) + 2 * sizeof(std::uint32_t);
+    2 * sizeof(BodyLoad) + 5 * sizeof(float) + 2 * sizeof(std::uint32_t) +
+    kLoadSums * sizeof(double) /* per-body sums */;
 
 class CudaRigidBodies {
  public:
+  // Several ranks, before load(): the per-body sums are combined over the ranks from then on.
+  void join_ranks(RankExchange& exchange) { exchange_ = &exchange; }
+
   // Uploads the system (only moving bodies need the device; fixed ones are walls). `period`:
   // the domain's extent per axis (the periodic images of the contact candidates).
   void load(const bodies::BodySystem& system, const Vector3d& period) {
@@ -79,6 +86,8 @@ class CudaRigidBodies {
       time_step_mass_.allocate(body_count, &bytes_);
       material_.allocate(body_count, &bytes_);
       member_begin_.allocate(body_count + 1, &bytes_);
+      sums_.allocate(kLoadSums * body_count, &bytes_);
+      if (exchange_) owned_.allocate(members, &bytes_);
       pairs_.allocate(system_.pairs.size(), &bytes_);
       wall_normals_.allocate(system_.wall_normals.size(), &bytes_);
     } catch (const std::runtime_error& error) {
@@ -113,6 +122,8 @@ class CudaRigidBodies {
     SCREE_CUDA_CHECK(cudaMemset(member_near_.data(), 0, member_near_.bytes()));
     SCREE_CUDA_CHECK(cudaMemset(slots_.data(), 0xff, slots_.bytes()));
     SCREE_CUDA_CHECK(cudaMemset(candidate_valid_.data(), 0, candidate_valid_.bytes()));
+    SCREE_CUDA_CHECK(cudaMemset(sums_.data(), 0, sums_.bytes()));
+    if (exchange_) SCREE_CUDA_CHECK(cudaMemset(owned_.data(), 0, owned_.bytes()));
   }
 
   // The state, DEM loads and springs back into `system` (OpenmpBackend::store_bodies).
@@ -143,15 +154,46 @@ class CudaRigidBodies {
   std::uint32_t member_count() const { return static_cast<std::uint32_t>(system_.member_count()); }
   std::uint32_t body_count() const { return static_cast<std::uint32_t>(system_.body_count()); }
 
-  // After each sort (the candidates, which name slots, are gathered again by the start pass).
-  void index_members(const std::uint32_t* kinds, const std::uint32_t* ids, std::uint32_t count) {
+  // After each sort (the candidates, which name slots, are gathered again by the start pass);
+  // `halo` (several ranks) tells the members this rank owns.
+  void index_members(const std::uint32_t* kinds, const std::uint32_t* ids, std::uint32_t count,
+                     const std::uint8_t* halo) {
     SCREE_CUDA_CHECK(cudaMemsetAsync(slots_.data(), 0xff, slots_.bytes()));
+    if (exchange_) SCREE_CUDA_CHECK(cudaMemsetAsync(owned_.data(), 0, owned_.bytes()));
     if (contacts())
       SCREE_CUDA_CHECK(cudaMemsetAsync(candidate_valid_.data(), 0, sizeof(std::uint32_t)));
     if (count == 0) return;
     member_slots_kernel<<<block_count(count), kBlockSize>>>(
-        kinds, ids, count, system_.first_member_id, member_count(), slots_.data());
+        kinds, ids, count, system_.first_member_id, member_count(), slots_.data(),
+        exchange_ ? halo : nullptr, exchange_ ? owned_.data() : nullptr);
     SCREE_CUDA_CHECK_LAUNCH("member_slots_kernel");
+  }
+
+  // Several ranks, before an exchange: the springs of this rank's members among `leaving` (the
+  // particles handed to it, some of which change rank) copied to the host; the exchange reads
+  // them there and writes those of the members it brings in. Without contacts there are none.
+  MemberSprings springs_for_exchange(const ParticleState& leaving) {
+    if (!contacts()) return {};
+    host_springs_.resize(system_.contacts.size());
+    listed_members(leaving, {});
+    move_springs(true);
+    return {host_springs_.data(), system_.first_member_id, member_count()};
+  }
+
+  // After it: the springs of the members this rank owns among `arrived` (halo[k] == kOwned; the
+  // migrants received and the leaving ones that stayed) onto the device.
+  void springs_after_exchange(const ParticleState& arrived, const std::vector<std::uint8_t>& halo) {
+    if (!contacts()) return;
+    listed_members(arrived, halo);
+    move_springs(false);
+  }
+
+  // 1 for the members this rank owns (every rank's together: each member once); none on one rank
+  // or without contacts (no springs to gather).
+  std::vector<std::uint8_t> owned_members() const {
+    std::vector<std::uint8_t> owned;
+    if (exchange_ && contacts()) download(owned, owned_);
+    return owned;
   }
 
   BodyCoupling coupling(float body_particle_mass) {
@@ -166,8 +208,12 @@ class CudaRigidBodies {
         view, walker, dem_model(), member_arrays(), candidate_arrays());
     SCREE_CUDA_CHECK_LAUNCH("contact_count_kernel");
     const unsigned int blocks = (body_count() + kBodiesPerBlock - 1) / kBodiesPerBlock;
-    body_masses_kernel<<<blocks, kBlockSize>>>(member_arrays(), body_arrays());
+    body_masses_kernel<<<blocks, kBlockSize>>>(member_arrays(), body_arrays(), sums_.data());
     SCREE_CUDA_CHECK_LAUNCH("body_masses_kernel");
+    combine_over_ranks(kMassSums);
+    body_masses_finish_kernel<<<block_count(body_count()), kBlockSize>>>(sums_.data(),
+                                                                         body_arrays());
+    SCREE_CUDA_CHECK_LAUNCH("body_masses_finish_kernel");
   }
 
   // The contact candidates of every member at `view` (after the sort): counts, their scan, the
@@ -227,8 +273,12 @@ class CudaRigidBodies {
     if (!with_fluid && !with_contacts) return;
     const unsigned int blocks = (body_count() + kBodiesPerBlock - 1) / kBodiesPerBlock;
     body_loads_kernel<<<blocks, kBlockSize>>>(states(pose), member_arrays(), body_arrays(),
-                                              with_fluid, with_contacts);
+                                              with_fluid, with_contacts, sums_.data());
     SCREE_CUDA_CHECK_LAUNCH("body_loads_kernel");
+    combine_over_ranks(kLoadSums);
+    body_loads_finish_kernel<<<block_count(body_count()), kBlockSize>>>(
+        sums_.data(), body_arrays(), with_fluid, with_contacts);
+    SCREE_CUDA_CHECK_LAUNCH("body_loads_finish_kernel");
   }
 
   void half_state(Pose from, Pose to, const Vector3d& gravity, double dt) {
@@ -275,6 +325,69 @@ class CudaRigidBodies {
     if (host.empty()) return;
     SCREE_CUDA_CHECK(
         cudaMemcpy(host.data(), device.data(), host.size() * sizeof(T), cudaMemcpyDeviceToHost));
+  }
+
+  // Several ranks: the first `per_body` sums of every body added over the ranks (the same bits on
+  // each), through the host.
+  void combine_over_ranks(int per_body) {
+    if (!exchange_) return;
+    const std::size_t count = static_cast<std::size_t>(per_body) * body_count();
+    host_sums_.resize(count);
+    SCREE_CUDA_CHECK(cudaMemcpy(host_sums_.data(), sums_.data(), count * sizeof(double),
+                                cudaMemcpyDeviceToHost));
+    exchange_->sum(host_sums_.data(), count);
+    SCREE_CUDA_CHECK(cudaMemcpy(sums_.data(), host_sums_.data(), count * sizeof(double),
+                                cudaMemcpyHostToDevice));
+  }
+
+  // The member indices of the body particles of `state` (those with halo[k] == kOwned when `halo`
+  // is not empty), onto the device for move_springs.
+  void listed_members(const ParticleState& state, const std::vector<std::uint8_t>& halo) {
+    listed_.clear();
+    for (std::size_t k = 0; k < state.size(); ++k) {
+      if (particle_type(state.kind[k]) != ParticleType::body) continue;
+      if (!halo.empty() && halo[k] != kOwned) continue;
+      const std::uint32_t member = state.id[k] - system_.first_member_id;
+      if (member < member_count()) listed_.push_back(member);
+    }
+    if (listed_.size() > listed_members_.size()) {
+      listed_members_.allocate(listed_.size() + listed_.size() / 4, &bytes_);
+      listed_springs_.allocate(listed_members_.size() * kContactCapacity, &bytes_);
+    }
+    if (!listed_.empty()) {
+      SCREE_CUDA_CHECK(cudaMemcpy(listed_members_.data(), listed_.data(),
+                                  listed_.size() * sizeof(std::uint32_t), cudaMemcpyHostToDevice));
+    }
+  }
+
+  // The current springs of the listed members: device -> host_springs_ (`to_host`) or back.
+  void move_springs(bool to_host) {
+    const std::size_t count = listed_.size();
+    if (count == 0) return;
+    const std::size_t records = count * kContactCapacity;
+    if (to_host) {
+      gather_springs_kernel<<<block_count(static_cast<std::uint32_t>(records)), kBlockSize>>>(
+          history_in_.data(), listed_members_.data(), count, listed_springs_.data());
+      SCREE_CUDA_CHECK_LAUNCH("gather_springs_kernel");
+      packed_springs_.resize(records);
+      SCREE_CUDA_CHECK(cudaMemcpy(packed_springs_.data(), listed_springs_.data(),
+                                  records * sizeof(ContactRecord), cudaMemcpyDeviceToHost));
+      for (std::size_t k = 0; k < count; ++k) {
+        std::copy_n(packed_springs_.data() + k * kContactCapacity, kContactCapacity,
+                    host_springs_.data() + std::size_t{listed_[k]} * kContactCapacity);
+      }
+    } else {
+      packed_springs_.resize(records);
+      for (std::size_t k = 0; k < count; ++k) {
+        std::copy_n(host_springs_.data() + std::size_t{listed_[k]} * kContactCapacity,
+                    kContactCapacity, packed_springs_.data() + k * kContactCapacity);
+      }
+      SCREE_CUDA_CHECK(cudaMemcpy(listed_springs_.data(), packed_springs_.data(),
+                                  records * sizeof(ContactRecord), cudaMemcpyHostToDevice));
+      scatter_springs_kernel<<<block_count(static_cast<std::uint32_t>(records)), kBlockSize>>>(
+          listed_springs_.data(), listed_members_.data(), count, history_in_.data());
+      SCREE_CUDA_CHECK_LAUNCH("scatter_springs_kernel");
+    }
   }
 
   // Free device memory, and what of it new buffers may take: the driver keeps 2 % of the card, at
@@ -332,7 +445,8 @@ class CudaRigidBodies {
 
   MemberArrays member_arrays() const {
     return {slots_.data(),         offsets_.data(),     fluid_force_.data(), contact_force_.data(),
-            member_weight_.data(), member_near_.data(), member_count()};
+            member_weight_.data(), member_near_.data(), member_count(),
+            exchange_ ? owned_.data() : nullptr};
   }
 
   CandidateArrays candidate_arrays() const {
@@ -405,6 +519,10 @@ class CudaRigidBodies {
     contact_load_.release();
     pairs_.release();
     wall_normals_.release();
+    sums_.release();
+    owned_.release();
+    listed_members_.release();
+    listed_springs_.release();
     moving_ = false;
   }
 
@@ -426,6 +544,16 @@ class CudaRigidBodies {
   DeviceBuffer<BodyLoad> fluid_load_, contact_load_;
   DeviceBuffer<ContactPairParameters> pairs_;
   DeviceBuffer<Vector3f> wall_normals_;
+  DeviceBuffer<double> sums_;  // kLoadSums (or kMassSums) per body
+  // Several ranks.
+  RankExchange* exchange_ = nullptr;
+  DeviceBuffer<std::uint8_t> owned_;  // per member: 1 when this rank owns it
+  std::vector<double> host_sums_;
+  std::vector<ContactRecord> host_springs_;  // what the exchange reads and writes, per member
+  std::vector<std::uint32_t> listed_;        // members whose springs move (listed_members)
+  std::vector<ContactRecord> packed_springs_;
+  DeviceBuffer<std::uint32_t> listed_members_;
+  DeviceBuffer<ContactRecord> listed_springs_;
 };
 
 }  // namespace scree::cuda
