@@ -22,7 +22,9 @@ inline std::string size_warning(const BoundingBox& box, double dp, const std::st
   const double smallest = extent.minCoeff() / dp, largest = extent.maxCoeff() / dp;
   std::ostringstream warning;
   warning.precision(4);
-  if (smallest < limits.minimum_particles_across) {
+  // A scale that rounds the extent to the limit (0.15 m x 0.5333 at dp 0.02 m: 3.9998 across) is
+  // not a units mistake: a thousandth of slack.
+  if (smallest < limits.minimum_particles_across * (1.0 - 1e-3)) {
     warning << "mesh '" << name << "' (units " << unit << ") is only " << smallest
             << " particles of dp = " << dp << " m across its smallest extent (" << extent.minCoeff()
             << " m); it needs at least " << limits.minimum_particles_across

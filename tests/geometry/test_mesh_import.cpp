@@ -164,6 +164,13 @@ TEST_CASE("implausible sizes for dp are warned about", "[geometry][import]") {
   stone.include(Eigen::Vector3d(0, 0, 0));
   stone.include(Eigen::Vector3d(0.3, 0.2, 0.1));  // a 30 cm stone
   CHECK(size_warning(stone, 0.01, "stone.ply", "m").empty());
+  // At the limit of 4 particles across but for rounding of a scale: no warning; clearly under it,
+  // a warning.
+  BoundingBox scaled_cube;
+  scaled_cube.include(Eigen::Vector3d(0, 0, 0));
+  scaled_cube.include(Eigen::Vector3d(0.079995, 0.079995, 0.079995));
+  CHECK(size_warning(scaled_cube, 0.02, "cube.stl", "m").empty());
+  CHECK_FALSE(size_warning(scaled_cube, 0.0201, "cube.stl", "m").empty());
   // The same numbers read as millimetres: 0.1 mm thin at dp = 1 cm.
   BoundingBox tiny;
   tiny.include(Eigen::Vector3d(0, 0, 0));
