@@ -69,9 +69,11 @@ fs::path case_folder(const std::string& name = "dambreak3d") {
 
 int run(int ranks, const fs::path& output, const std::string& extra,
         const fs::path& case_directory) {
-  std::string command;
+  // A run that hangs (ranks waiting on each other) fails after 2 minutes instead of holding the
+  // device call.
+  std::string command = "timeout --kill-after=10 120 ";
   if (ranks > 1) {
-    command = "env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " + launcher() +
+    command += "env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " + launcher() +
               " --oversubscribe -np " + std::to_string(ranks) + " ";
   }
   command += environment("SCREE_GPU_RANK_SOLVER", SCREE_SOLVER_EXECUTABLE) + " " +
