@@ -200,9 +200,7 @@ RunResult run_simulation(const RunOptions& options, std::ostream& main_log) {
       several_ranks
           ? io::read_case_directory(
                 options.case_directory, options.ranks->rank(), options.ranks->rank_count(),
-                io::gather_through_sum(
-                    options.ranks->rank(), options.ranks->rank_count(),
-                    [&](double* values, std::size_t count) { options.ranks->sum(values, count); }))
+                [&](double* values, std::size_t count) { options.ranks->sum(values, count); })
           : io::read_case_directory(options.case_directory);
   io::CaseParameters parameters = case_data.parameters;
   if (options.time_max > 0) parameters.time_max = options.time_max;

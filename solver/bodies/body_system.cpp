@@ -107,10 +107,12 @@ BodySystem make_body_system(const io::CaseData& data) {
   system.substeps_max = p.rigid_substeps_max;
   system.contact_distance = static_cast<float>(p.dp);
 
-  // Numbering: walls [0, W), body particles [W, W + M) in body order, then fluid.
-  const auto ids = data.particles.get_field<std::uint32_t>("id", 1);
-  const auto kinds = data.particles.get_field<std::uint32_t>("kind", 1);
-  const auto raw_positions = data.particles.get_field<double>("position", 3);
+  // Numbering: walls [0, W), body particles [W, W + M) in body order, then fluid. (On several
+  // ranks every wall and body particle, gathered from the shares: CaseData::solids.)
+  const io::Frame& particles = data.solid_source();
+  const auto ids = particles.get_field<std::uint32_t>("id", 1);
+  const auto kinds = particles.get_field<std::uint32_t>("kind", 1);
+  const auto raw_positions = particles.get_field<double>("position", 3);
   const std::size_t count = ids.size();
   std::uint64_t wall_total = 0;
   for (const std::uint32_t kind : kinds)

@@ -5,6 +5,7 @@
 #include <iomanip>
 #include <limits>
 #include <memory>
+#include <numeric>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -222,7 +223,16 @@ ParticleState MpiRankExchange::select_share(const ParticleState& share) {
   exchanges_ = counts[3];
   exchange_seconds_ = seconds;
   steps_since_rebalance_ = 0;
-  return without_flagged(part, halo);
+  // In id order, as select_part leaves them (the case's order): the particles a rank starts with
+  // do not depend on who read which share, so neither does the round-off of the sums over them.
+  const ParticleState received = without_flagged(part, halo);
+  std::vector<std::size_t> order(received.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return received.id[a] < received.id[b]; });
+  ParticleState sorted;
+  for (const std::size_t i : order) append(sorted, pack(received, i), verlet > 0.0);
+  return sorted;
 }
 
 std::string MpiRankExchange::describe() {
@@ -456,14 +466,20 @@ ExchangeInterior MpiRankExchange::interior() const {
 }
 
 void MpiRankExchange::sum(double* values, std::size_t count) {
-  // Reduced on rank 0 in one order and sent from there: the same bits everywhere.
-  const int n = static_cast<int>(count);
-  if (rank_ == 0) {
-    check(MPI_Reduce(MPI_IN_PLACE, values, n, MPI_DOUBLE, MPI_SUM, 0, communicator_), "MPI_Reduce");
-  } else {
-    check(MPI_Reduce(values, nullptr, n, MPI_DOUBLE, MPI_SUM, 0, communicator_), "MPI_Reduce");
+  // Reduced on rank 0 in one order and sent from there: the same bits everywhere. In pieces
+  // that an int counts (MPI's count argument).
+  constexpr std::size_t kPiece = std::size_t{1} << 27;
+  for (std::size_t begin = 0; begin < count; begin += kPiece) {
+    double* piece = values + begin;
+    const int n = static_cast<int>(count - begin < kPiece ? count - begin : kPiece);
+    if (rank_ == 0) {
+      check(MPI_Reduce(MPI_IN_PLACE, piece, n, MPI_DOUBLE, MPI_SUM, 0, communicator_),
+            "MPI_Reduce");
+    } else {
+      check(MPI_Reduce(piece, nullptr, n, MPI_DOUBLE, MPI_SUM, 0, communicator_), "MPI_Reduce");
+    }
+    check(MPI_Bcast(piece, n, MPI_DOUBLE, 0, communicator_), "MPI_Bcast");
   }
-  check(MPI_Bcast(values, n, MPI_DOUBLE, 0, communicator_), "MPI_Bcast");
 }
 
 void MpiRankExchange::maximum(double* values, std::size_t count) {

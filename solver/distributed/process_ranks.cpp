@@ -66,9 +66,14 @@ std::unique_ptr<RankExchange> ProcessRanks::make_exchange(const CellGrid& grid,
 
 void ProcessRanks::sum(double* values, std::size_t count) const {
 #if defined(SCREE_HAVE_MPI)
-  if (initialized_ && rank_count_ > 1)
-    MPI_Allreduce(MPI_IN_PLACE, values, static_cast<int>(count), MPI_DOUBLE, MPI_SUM,
+  if (!initialized_ || rank_count_ <= 1) return;
+  // In pieces that an int counts (MPI's count argument).
+  constexpr std::size_t kPiece = std::size_t{1} << 27;
+  for (std::size_t begin = 0; begin < count; begin += kPiece) {
+    const std::size_t piece = count - begin < kPiece ? count - begin : kPiece;
+    MPI_Allreduce(MPI_IN_PLACE, values + begin, static_cast<int>(piece), MPI_DOUBLE, MPI_SUM,
                   MPI_COMM_WORLD);
+  }
 #else
   (void)values;
   (void)count;

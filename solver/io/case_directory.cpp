@@ -41,13 +41,15 @@ void write_case_directory(const std::string& case_directory, const CaseData& dat
 namespace {
 
 // Reads bodies.txt when present and checks its particle count per body against the particles of
-// kind body in particles.bin; body particles without a bodies.txt are an error too.
-void check_body_particles(const std::string& case_directory, CaseData& data) {
+// kind body in particles.bin (all of them in `particles`); body particles without a bodies.txt
+// are an error too.
+void check_body_particles(const std::string& case_directory, const Frame& particles,
+                          CaseData& data) {
   const std::string path = body_table_path(case_directory);
   if (std::filesystem::exists(path)) data.bodies = read_body_table(path);
   const std::size_t body_count = data.bodies ? data.bodies->bodies.size() : 0;
   std::vector<std::uint64_t> counts(body_count, 0);
-  for (const std::uint32_t kind : data.particles.get_field<std::uint32_t>("kind", 1)) {
+  for (const std::uint32_t kind : particles.get_field<std::uint32_t>("kind", 1)) {
     if (particle_type(kind) != ParticleType::body) continue;
     const std::uint32_t body = particle_body_index(kind);
     if (body >= body_count) {
@@ -89,8 +91,10 @@ CaseData read_case_parameters_of(const std::string& case_directory) {
 }
 
 // The fields and the particle count (`total`: all of particles.bin, also for a share) against
-// parameters.txt; then bodies.txt and materials.txt.
-void check_case(const std::string& case_directory, std::uint64_t total, CaseData& data) {
+// parameters.txt; then bodies.txt (against the body particles of `solids`: every wall and body
+// particle) and materials.txt.
+void check_case(const std::string& case_directory, std::uint64_t total, const Frame& solids,
+                CaseData& data) {
   for (const char* name : {"id", "kind", "position", "velocity", "density"}) {
     if (!data.particles.has_field(name)) {
       throw std::runtime_error(case_particles_path(case_directory) + ": missing field '" + name +
@@ -104,7 +108,7 @@ void check_case(const std::string& case_directory, std::uint64_t total, CaseData
                              std::to_string(data.parameters.boundary_count) +
                              " boundary; regenerate the case with scree-gencase");
   }
-  check_body_particles(case_directory, data);
+  check_body_particles(case_directory, solids, data);
   const std::string materials_path = material_table_path(case_directory);
   if (std::filesystem::exists(materials_path)) {
     data.materials = read_material_table(materials_path);
@@ -135,22 +139,76 @@ CaseData read_case_directory(const std::string& case_directory) {
   CaseData data = read_case_parameters_of(case_directory);
   data.particles =
       read_case_particles(case_directory, [](const std::string& path) { return read_frame(path); });
-  check_case(case_directory, data.particles.particle_count, data);
+  check_case(case_directory, data.particles.particle_count, data.particles, data);
   return data;
 }
 
 CaseData read_case_directory(const std::string& case_directory, int share, int share_count,
-                             const SliceGather& gather) {
-  if (share_count <= 1 || std::filesystem::exists(body_table_path(case_directory)))
-    return read_case_directory(case_directory);
+                             const RankSum& sum) {
+  if (share_count <= 1) return read_case_directory(case_directory);
   CaseData data = read_case_parameters_of(case_directory);
   std::uint64_t total = 0;
   data.particles = read_case_particles(case_directory, [&](const std::string& path) {
-    return read_frame_share(path, share, share_count, gather, &total);
+    return read_frame_share(path, share, share_count, gather_through_sum(share, share_count, sum),
+                            &total);
   });
   data.particles_are_share = true;
-  check_case(case_directory, total, data);
+  // Every rank takes the same branch: the file is the same for all.
+  const bool with_bodies = std::filesystem::exists(body_table_path(case_directory));
+  if (with_bodies && data.particles.has_field("kind") && data.particles.has_field("id") &&
+      data.particles.has_field("position"))
+    data.solids = gather_solids(data.particles, share, share_count, sum);
+  else if (with_bodies)  // check_case names the missing field
+    data.solids = data.particles;
+  // Without bodies.txt a body particle in this share is the error check_case reports.
+  check_case(case_directory, total, with_bodies ? data.solids : data.particles, data);
   return data;
+}
+
+Frame gather_solids(const Frame& share, int rank, int rank_count, const RankSum& sum) {
+  const auto ids = share.get_field<std::uint32_t>("id", 1);
+  const auto kinds = share.get_field<std::uint32_t>("kind", 1);
+  const auto positions = share.get_field<double>("position", 3);
+  std::vector<std::size_t> mine;
+  for (std::size_t i = 0; i < kinds.size(); ++i)
+    if (particle_type(kinds[i]) != ParticleType::fluid) mine.push_back(i);
+  // Every rank's count, then its first row.
+  std::vector<double> counts(static_cast<std::size_t>(rank_count), 0.0);
+  counts[static_cast<std::size_t>(rank)] = static_cast<double>(mine.size());
+  sum(counts.data(), counts.size());
+  std::size_t first = 0, total = 0;
+  for (int r = 0; r < rank_count; ++r) {
+    if (r == rank) first = total;
+    total += static_cast<std::size_t>(counts[static_cast<std::size_t>(r)]);
+  }
+  // Rows of id, kind, x, y, z: exact in double (ids and kinds below 2^32; a sum with zeros).
+  constexpr std::size_t kColumns = 5;
+  std::vector<double> table(total * kColumns, 0.0);
+  for (std::size_t k = 0; k < mine.size(); ++k) {
+    double* row = table.data() + (first + k) * kColumns;
+    const std::size_t i = mine[k];
+    row[0] = ids[i];
+    row[1] = kinds[i];
+    row[2] = positions[3 * i];
+    row[3] = positions[3 * i + 1];
+    row[4] = positions[3 * i + 2];
+  }
+  sum(table.data(), table.size());
+  Frame solids;
+  solids.dimensions = share.dimensions;
+  solids.particle_count = total;
+  std::vector<std::uint32_t> solid_ids(total), solid_kinds(total);
+  std::vector<double> solid_positions(3 * total);
+  for (std::size_t k = 0; k < total; ++k) {
+    const double* row = table.data() + k * kColumns;
+    solid_ids[k] = static_cast<std::uint32_t>(row[0]);
+    solid_kinds[k] = static_cast<std::uint32_t>(row[1]);
+    for (int axis = 0; axis < 3; ++axis) solid_positions[3 * k + axis] = row[2 + axis];
+  }
+  solids.add_field("id", 1, solid_ids);
+  solids.add_field("kind", 1, solid_kinds);
+  solids.add_field("position", 3, solid_positions);
+  return solids;
 }
 
 }  // namespace scree::io

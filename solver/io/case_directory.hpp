@@ -7,6 +7,8 @@
 //   (solver/io/material_table.hpp)
 #pragma once
 
+#include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -28,7 +30,15 @@ struct CaseData {
   std::optional<MaterialTable> materials;  // materials.txt; written by gencase with bodies
   // `particles` is this rank's share of particles.bin, not all of it (the overload below).
   bool particles_are_share = false;
+  // With a share and bodies: the wall and body particles of every share (fields id, kind,
+  // position), from which the body system is built; empty otherwise.
+  Frame solids;
+  // The particles the body system is built from: every wall and body particle.
+  const Frame& solid_source() const { return particles_are_share ? solids : particles; }
 };
+
+// Adds `count` values of every rank in place (MPI_Allreduce); every rank gets the same bits.
+using RankSum = std::function<void(double* values, std::size_t count)>;
 
 // Creates the folder if needed and writes both files atomically.
 void write_case_directory(const std::string& case_directory, const CaseData& data);
@@ -39,11 +49,16 @@ void write_case_directory(const std::string& case_directory, const CaseData& dat
 // materials.txt when present (every body's material must be in it).
 CaseData read_case_directory(const std::string& case_directory);
 // The same on several ranks, each reading about 1/R of particles.bin (docs/distributed.md,
-// "Start"): without bodies, rank `share` of `share_count` keeps only its index range of the
-// particles (read_frame_share; the whole file's CRC-32 checked with the other ranks through
-// `gather`) and particles_are_share is set. With bodies every rank reads every particle: the body
-// system is built from every wall and body particle. Collective: every rank calls it.
+// "Start"): rank `share` of `share_count` keeps only its index range of the particles
+// (read_frame_share; the whole file's CRC-32 checked with the other ranks through `sum`) and
+// particles_are_share is set. With bodies the wall and body particles of every share are
+// gathered into `solids` (the body system needs all of them; the fluid, most of a case, stays
+// shared), and the particle count per body is checked on them. Collective: every rank calls it.
 CaseData read_case_directory(const std::string& case_directory, int share, int share_count,
-                             const SliceGather& gather);
+                             const RankSum& sum);
+
+// The wall and body particles (id, kind, position) of every rank's `share`, in rank order, on
+// every rank, through `sum` (each rank fills its rows of a zeroed table). Collective.
+Frame gather_solids(const Frame& share, int rank, int rank_count, const RankSum& sum);
 
 }  // namespace scree::io

@@ -192,7 +192,12 @@ TEST_CASE("a dam break with bodies gives one rank's result on 2 and 3 ranks", "[
     const int body_migrants = scree::testing::body_migrants(text);
     UNSCOPED_INFO("body particles that changed rank: " << body_migrants);
     if (ranks == 3) CHECK(body_migrants > 0);
-    CHECK_FALSE(start_read(log).shares);  // the body system needs every wall and body particle
+    // Each rank read its share of particles.bin; the wall and body particles (the body system
+    // needs all of them) were gathered from the shares.
+    const StartRead start = start_read(log);
+    CHECK(start.shares);
+    CHECK(start.total == one.state.size());
+    CHECK(start.largest <= start.total / static_cast<std::size_t>(ranks) + 1);
     // Moving bodies overlap the exchange too: every exchange but the first and those that may
     // cut again (one in 20).
     const int overlapped = overlapped_exchanges(log);

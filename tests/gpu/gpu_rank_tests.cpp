@@ -61,7 +61,8 @@ const fs::path& work_folder() {
 
 fs::path case_folder(const std::string& name = "dambreak3d") {
   const std::string cases = environment("SCREE_GPU_CASES", "");
-  if (cases.empty()) FAIL("set SCREE_GPU_CASES to a folder holding " + name + " (bench/gpu/run.sh)");
+  if (cases.empty())
+    FAIL("set SCREE_GPU_CASES to a folder holding " + name + " (bench/gpu/run.sh)");
   const fs::path folder = fs::path(cases) / name;
   if (!fs::exists(folder / "parameters.txt")) FAIL(folder.string() + " holds no case");
   return folder;
@@ -74,7 +75,7 @@ int run(int ranks, const fs::path& output, const std::string& extra,
   std::string command = "timeout --kill-after=10 120 ";
   if (ranks > 1) {
     command += "env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " + launcher() +
-              " --oversubscribe -np " + std::to_string(ranks) + " ";
+               " --oversubscribe -np " + std::to_string(ranks) + " ";
   }
   command += environment("SCREE_GPU_RANK_SOLVER", SCREE_SOLVER_EXECUTABLE) + " " +
              case_directory.string() + " " + output.string() + " --backend gpu --quiet " + extra +

@@ -4,6 +4,7 @@ scree_add_test(NAME solver_unit_tests LABELS unit
           restart_tests.cpp run_failure_tests.cpp material_table_tests.cpp shifting_tests.cpp
           tensile_correction_tests.cpp candidate_filter_tests.cpp
           contact_candidates_tests.cpp frame_parts_tests.cpp frame_range_tests.cpp
+          solid_gather_tests.cpp
           test_particles.cpp
   LIBRARIES scree_solver_app)
 

@@ -677,9 +677,8 @@ class CudaBackend final : public Backend {
     const Vector3d gravity = to_double(model.gravity);
     if (particles) {
       cuda::rates_kernel<Kernel, false, kTensile>
-          <<<blocks, cuda::kBlockSize>>>(view(position_, velocity_density_), walker, model,
-                                         kernel, count_, other_velocity_density_.data(),
-                                         counters_.data());
+          <<<blocks, cuda::kBlockSize>>>(view(position_, velocity_density_), walker, model, kernel,
+                                         count_, other_velocity_density_.data(), counters_.data());
       SCREE_CUDA_CHECK_LAUNCH("rates_kernel");
     }
     bodies_.start_pass(view(position_, velocity_density_), walker, other_velocity_density_.data(),

@@ -276,8 +276,8 @@ class CudaRigidBodies {
                                               with_fluid, with_contacts, sums_.data());
     SCREE_CUDA_CHECK_LAUNCH("body_loads_kernel");
     combine_over_ranks(kLoadSums);
-    body_loads_finish_kernel<<<block_count(body_count()), kBlockSize>>>(
-        sums_.data(), body_arrays(), with_fluid, with_contacts);
+    body_loads_finish_kernel<<<block_count(body_count()), kBlockSize>>>(sums_.data(), body_arrays(),
+                                                                        with_fluid, with_contacts);
     SCREE_CUDA_CHECK_LAUNCH("body_loads_finish_kernel");
   }
 
@@ -444,9 +444,10 @@ class CudaRigidBodies {
   }
 
   MemberArrays member_arrays() const {
-    return {slots_.data(),         offsets_.data(),     fluid_force_.data(), contact_force_.data(),
-            member_weight_.data(), member_near_.data(), member_count(),
-            exchange_ ? owned_.data() : nullptr};
+    return {slots_.data(),         offsets_.data(),
+            fluid_force_.data(),   contact_force_.data(),
+            member_weight_.data(), member_near_.data(),
+            member_count(),        exchange_ ? owned_.data() : nullptr};
   }
 
   CandidateArrays candidate_arrays() const {
