@@ -84,6 +84,14 @@ int run(int ranks, const fs::path& output, const std::string& extra,
   return std::system(command.c_str());
 }
 
+// `steps` steps on 2 ranks, then `steps` more on 3 from the last frame (restart on another rank
+// count).
+void run_restarted(const fs::path& output, int steps, const fs::path& case_directory) {
+  const std::string count = std::to_string(steps);
+  REQUIRE(run(2, output, "--max-steps " + count, case_directory) == 0);
+  REQUIRE(run(3, output, "--restart --max-steps " + count, case_directory) == 0);
+}
+
 std::string log_of(const fs::path& output) {
   std::ifstream file(output.string() + ".log");
   return std::string((std::istreambuf_iterator<char>(file)), {});
@@ -156,8 +164,7 @@ TEST_CASE("GPU ranks: a 3D dam break on 2 and 3 ranks gives one rank's result", 
   }
   // Restart on another rank count: 50 steps on 2 ranks, the next 50 on 3.
   const fs::path restarted = work_folder() / "ranks2then3";
-  REQUIRE(run(2, restarted, "--max-steps 50", case_directory) == 0);
-  REQUIRE(run(3, restarted, "--restart --max-steps 50", case_directory) == 0);
+  run_restarted(restarted, 50, case_directory);
   std::uint64_t step = 0;
   const scree::ParticleState continued = last_frame(restarted, step);
   CHECK(step == step_one);
@@ -204,8 +211,7 @@ TEST_CASE("GPU ranks: a dam break with moving bodies across the cuts gives one r
   }
   // Restart on another rank count (the springs gathered into the frame and handed out again).
   const fs::path restarted = work_folder() / "bodies2then3";
-  REQUIRE(run(2, restarted, "--max-steps 400", case_directory) == 0);
-  REQUIRE(run(3, restarted, "--restart --max-steps 400", case_directory) == 0);
+  run_restarted(restarted, 400, case_directory);
   std::uint64_t step = 0;
   const scree::ParticleState continued = last_frame(restarted, step);
   CHECK(step == step_one);
