@@ -53,21 +53,9 @@ if [ "${SCREE_BENCH_TESTS:-1}" != 0 ]; then
   # GPU ranks through the Open MPI carried in $build/mpi (carry.sh), or this machine's.
   if [ -e "$build/mpi/mpi.tar.xz" ]; then
     echo "== gpu_rank_tests"
-    mkdir -p "$work/mpi"
-    # Compressed in a carry folder, as built in a prepare.sh folder.
-    for file in mpi/scree-solver tests/gpu/gpu_rank_tests; do
-      name=$(basename "$file")
-      if [ -e "$build/mpi/$name.xz" ]; then
-        xz -dc "$build/mpi/$name.xz" > "$work/mpi/$name"
-      else
-        cp "$build/$file" "$work/mpi/$name"
-      fi
-      chmod +x "$work/mpi/$name"
-    done
-    (bash bench/gpu/mpi_unpack.sh "$build/mpi/mpi.tar.xz" "$work/mpi/open-mpi" &&
-      source "$work/mpi/open-mpi/mpi.env" &&
-      SCREE_GPU_CASES="$work/cases" SCREE_GPU_RANK_SOLVER="$work/mpi/scree-solver" \
-        "$work/mpi/gpu_rank_tests" --durations yes) 2>&1 | tee "$out/gpu_rank_tests.log" || status=1
+    (source bench/gpu/mpi_tools.sh && prepare_mpi_tools "$build" "$work" &&
+      SCREE_GPU_CASES="$work/cases" SCREE_GPU_RANK_SOLVER="$MPI_SOLVER" \
+        "$MPI_RANK_TESTS" --durations yes) 2>&1 | tee "$out/gpu_rank_tests.log" || status=1
   elif [ -x "$build/tests/gpu/gpu_rank_tests" ]; then
     echo "== gpu_rank_tests"
     SCREE_GPU_CASES="$work/cases" "$build/tests/gpu/gpu_rank_tests" --durations yes 2>&1 |
