@@ -153,13 +153,12 @@ CaseData read_case_directory(const std::string& case_directory, int share, int s
                             &total);
   });
   data.particles_are_share = true;
-  // Every rank takes the same branch: the file is the same for all.
+  // Every rank takes the same branch: the file is the same for all. (A missing field is
+  // check_case's to report, before it reads the solids.)
   const bool with_bodies = std::filesystem::exists(body_table_path(case_directory));
   if (with_bodies && data.particles.has_field("kind") && data.particles.has_field("id") &&
       data.particles.has_field("position"))
     data.solids = gather_solids(data.particles, share, share_count, sum);
-  else if (with_bodies)  // check_case names the missing field
-    data.solids = data.particles;
   // Without bodies.txt a body particle in this share is the error check_case reports.
   check_case(case_directory, total, with_bodies ? data.solids : data.particles, data);
   return data;

@@ -163,9 +163,9 @@ class CudaRigidBodies {
     if (contacts())
       SCREE_CUDA_CHECK(cudaMemsetAsync(candidate_valid_.data(), 0, sizeof(std::uint32_t)));
     if (count == 0) return;
-    member_slots_kernel<<<block_count(count), kBlockSize>>>(
-        kinds, ids, count, system_.first_member_id, member_count(), slots_.data(),
-        exchange_ ? halo : nullptr, exchange_ ? owned_.data() : nullptr);
+    member_slots_kernel<<<block_count(count), kBlockSize>>>(kinds, ids, count,
+                                                            system_.first_member_id, member_count(),
+                                                            slots_.data(), halo, owned_.data());
     SCREE_CUDA_CHECK_LAUNCH("member_slots_kernel");
   }
 
@@ -444,10 +444,8 @@ class CudaRigidBodies {
   }
 
   MemberArrays member_arrays() const {
-    return {slots_.data(),         offsets_.data(),
-            fluid_force_.data(),   contact_force_.data(),
-            member_weight_.data(), member_near_.data(),
-            member_count(),        exchange_ ? owned_.data() : nullptr};
+    return {slots_.data(),         offsets_.data(),     fluid_force_.data(), contact_force_.data(),
+            member_weight_.data(), member_near_.data(), member_count(),      owned_.data()};
   }
 
   CandidateArrays candidate_arrays() const {
@@ -548,7 +546,8 @@ class CudaRigidBodies {
   DeviceBuffer<double> sums_;  // kLoadSums (or kMassSums) per body
   // Several ranks.
   RankExchange* exchange_ = nullptr;
-  DeviceBuffer<std::uint8_t> owned_;  // per member: 1 when this rank owns it
+  // Per member: 1 when this rank owns it; allocated on several ranks only (data() is null on one).
+  DeviceBuffer<std::uint8_t> owned_;
   std::vector<double> host_sums_;
   std::vector<ContactRecord> host_springs_;  // what the exchange reads and writes, per member
   std::vector<std::uint32_t> listed_;        // members whose springs move (listed_members)
