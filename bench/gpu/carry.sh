@@ -2,14 +2,16 @@
 # Gathers what bench/gpu/suite.sh needs on the GPU machine into one folder under the device
 # tool's 64 MiB carry limit: from the folder of bench/gpu/prepare.sh (binaries stripped), the case
 # with rocks packed by bench/gpu/pack_case.sh into <build>/bodies/dambreak3d_debris, and
-# optionally a baseline scree-solver (e.g. built at an earlier commit), xz-compressed, which
-# suite.sh unpacks and passes to bench/gpu/bodies.sh as SCREE_BENCH_BASELINE.
-# Usage: bench/gpu/carry.sh [build folder (build-gpu)] [carry folder (build-gpu-carry)] [baseline]
+# optionally baseline scree-solver binaries (e.g. built at earlier commits), xz-compressed under
+# their file names, which suite.sh unpacks and passes to the benchmarks as SCREE_BENCH_BASELINE
+# (one: to bench/gpu/run.sh and bench/gpu/bodies.sh; several: to run.sh, labelled by file name).
+# Usage: bench/gpu/carry.sh [build folder (build-gpu)] [carry folder (build-gpu-carry)]
+#        [baseline solver ...]
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 build=${1:-build-gpu}
 carry=${2:-build-gpu-carry}
-baseline=${3:-}
+baselines=("${@:3}")
 rm -rf "$carry"
 mkdir -p "$carry/solver" "$carry/tests/gpu" "$carry/validation/dem"
 binaries=(solver/scree-solver tests/gpu/gpu_parity_tests tests/gpu/gpu_body_parity_tests
@@ -32,11 +34,11 @@ if [ -e "$build/mpi/mpi.tar.xz" ] && [ -e "$build/tests/gpu/gpu_rank_tests" ]; t
   strip -o "$carry/mpi/gpu_rank_tests" "$build/tests/gpu/gpu_rank_tests"
   xz -T"$(nproc)" -9 "$carry/mpi/scree-solver" "$carry/mpi/gpu_rank_tests"
 fi
-if [ -n "$baseline" ]; then
+for baseline in "${baselines[@]}"; do
   mkdir -p "$carry/baseline"
-  strip -o "$carry/baseline/scree-solver" "$baseline"
-  xz -T"$(nproc)" -9 "$carry/baseline/scree-solver"
-fi
+  strip -o "$carry/baseline/$(basename "$baseline")" "$baseline"
+  xz -T"$(nproc)" -9 "$carry/baseline/$(basename "$baseline")"
+done
 # The CUDA binaries shrink about 5x: packed here, unpacked by unpack_carry.sh (run.sh, suite.sh).
 for binary in "${binaries[@]}"; do
   [ "$(stat -c %s "$carry/$binary")" -gt 4000000 ] && xz -T"$(nproc)" -6 "$carry/$binary"

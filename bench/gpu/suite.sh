@@ -16,7 +16,7 @@
 #   bodies benchmark); SCREE_SUITE_CASES (validate.py --cases, default the 2D cases, cubes and
 #   debris flow); SCREE_SUITE_VALIDATION_SECONDS (default 240; 0 skips the validation).
 set -uo pipefail
-cd "$(dirname "$0")/../.."
+cd "$(dirname "$0")/../.." || exit 1
 build=${1:-build-gpu}
 bash bench/gpu/unpack_carry.sh "$build"
 out=${OUT:-$PWD/out/gpu-suite}
@@ -63,11 +63,19 @@ for entry in "${sanitizers[@]}"; do
   tail -12 "$out/${entry%%:*}.txt"
 done
 
-# A baseline solver carried by bench/gpu/carry.sh runs beside this one in both benchmarks.
-if [ -z "${SCREE_BENCH_BASELINE:-}" ] && [ -f "$build/baseline/scree-solver.xz" ]; then
-  python3 -c "import lzma, shutil, sys; shutil.copyfileobj(lzma.open(sys.argv[1]), open(sys.argv[2], 'wb'))" \
-    "$build/baseline/scree-solver.xz" /tmp/scree-baseline-solver && chmod +x /tmp/scree-baseline-solver &&
-    export SCREE_BENCH_BASELINE=/tmp/scree-baseline-solver
+# The baseline solvers carried by bench/gpu/carry.sh run beside this one in the dam-break
+# benchmark, and in the bodies benchmark when there is one.
+bodies_baseline=${SCREE_BENCH_BASELINE:-}
+if [ -z "${SCREE_BENCH_BASELINE:-}" ] && compgen -G "$build/baseline/*.xz" > /dev/null; then
+  mkdir -p /tmp/scree-baselines
+  for packed in "$build"/baseline/*.xz; do
+    solver=/tmp/scree-baselines/$(basename "$packed" .xz)
+    python3 -c "import lzma, shutil, sys; shutil.copyfileobj(lzma.open(sys.argv[1]), open(sys.argv[2], 'wb'))" \
+      "$packed" "$solver" && chmod +x "$solver" &&
+      SCREE_BENCH_BASELINE="${SCREE_BENCH_BASELINE:+$SCREE_BENCH_BASELINE }$solver"
+  done
+  export SCREE_BENCH_BASELINE
+  [[ "$SCREE_BENCH_BASELINE" == *" "* ]] || bodies_baseline=$SCREE_BENCH_BASELINE
 fi
 dps=${SCREE_SUITE_DPS:-0.006 0.004}
 if [ -n "${dps// /}" ]; then
@@ -78,7 +86,8 @@ if [ -n "${dps// /}" ]; then
 fi
 if [ "${SCREE_SUITE_BODIES:-1}" != 0 ]; then
   stamp "bodies benchmark"
-  OUT="$out/bodies" bench/gpu/bodies.sh "$build" 100 > "$out/bodies.txt" 2>&1
+  SCREE_BENCH_BASELINE=$bodies_baseline OUT="$out/bodies" bench/gpu/bodies.sh "$build" 100 \
+    > "$out/bodies.txt" 2>&1
   tail -7 "$out/bodies.txt"
 fi
 

@@ -85,7 +85,7 @@ struct CompactedRates {
   SCREE_HOSTDEVICE SCREE_FORCEINLINE void filter_row(int row) {
     if (!active) return;
     walker.for_each_run_in_row(
-        centre, row,
+        sum.position_a, centre, row,
         [&](std::uint32_t begin, std::uint32_t end, const Vector3d& shift, const CellCoordinates&) {
           const Vector3d shifted_position_a = sum.position_a - shift;
           const std::uint8_t image = encode_image(shift);
