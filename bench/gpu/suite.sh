@@ -65,7 +65,6 @@ done
 
 # The baseline solvers carried by bench/gpu/carry.sh run beside this one in the dam-break
 # benchmark, and in the bodies benchmark when there is one.
-bodies_baseline=${SCREE_BENCH_BASELINE:-}
 if [ -z "${SCREE_BENCH_BASELINE:-}" ] && compgen -G "$build/baseline/*.xz" > /dev/null; then
   mkdir -p /tmp/scree-baselines
   for packed in "$build"/baseline/*.xz; do
@@ -75,8 +74,9 @@ if [ -z "${SCREE_BENCH_BASELINE:-}" ] && compgen -G "$build/baseline/*.xz" > /de
       SCREE_BENCH_BASELINE="${SCREE_BENCH_BASELINE:+$SCREE_BENCH_BASELINE }$solver"
   done
   export SCREE_BENCH_BASELINE
-  [[ "$SCREE_BENCH_BASELINE" == *" "* ]] || bodies_baseline=$SCREE_BENCH_BASELINE
 fi
+bodies_baseline=
+[[ "${SCREE_BENCH_BASELINE:-}" == *" "* ]] || bodies_baseline=${SCREE_BENCH_BASELINE:-}
 dps=${SCREE_SUITE_DPS:-0.006 0.004}
 if [ -n "${dps// /}" ]; then
   stamp "dam-break benchmark"

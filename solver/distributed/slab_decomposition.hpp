@@ -26,9 +26,6 @@ class SlabDecomposition {
   bool periodic() const { return periodic_; }
   // A position's coordinate on the split axis.
   double coordinate(const Vector3d& position) const { return component(position, axis_); }
-  static double component(const Vector3d& v, int axis) {
-    return axis == 0 ? v.x : (axis == 1 ? v.y : v.z);
-  }
   // The grid layer of a coordinate on the axis (clamped into the grid, as CellGrid::cell_of).
   int layer_of(double coordinate) const;
   // The rank whose slab holds the coordinate.

@@ -69,11 +69,11 @@ struct CellGrid {
   // The radius the walk covers: k cells on every searched axis (at least the kernel support;
   // more on a periodic axis, whose cells are stretched to fit the period).
   SCREE_HOSTDEVICE SCREE_FORCEINLINE double reach() const {
-    const double per_axis[3] = {search_range[0] * cell_size.x, search_range[1] * cell_size.y,
-                                search_range[2] * cell_size.z};
     double smallest = 1e300;
-    for (int axis = 0; axis < 3; ++axis)
-      if (search_range[axis] > 0 && per_axis[axis] < smallest) smallest = per_axis[axis];
+    for (int axis = 0; axis < 3; ++axis) {
+      const double covered = search_range[axis] * component(cell_size, axis);
+      if (search_range[axis] > 0 && covered < smallest) smallest = covered;
+    }
     return smallest;
   }
 
@@ -82,9 +82,8 @@ struct CellGrid {
   // infinity outside it: cell_of clamps a position outside the domain into them.
   SCREE_HOSTDEVICE SCREE_FORCEINLINE double slab_distance(int axis, int index, int wrapped,
                                                           double coordinate) const {
-    const double start = axis == 0 ? origin.x : (axis == 1 ? origin.y : origin.z);
-    const double size = axis == 0 ? cell_size.x : (axis == 1 ? cell_size.y : cell_size.z);
-    const double low = start + index * size;
+    const double size = component(cell_size, axis);
+    const double low = component(origin, axis) + index * size;
     const double high = low + size;
     if (wrapped > 0 && coordinate < low) return low - coordinate;
     if (wrapped < counts[axis] - 1 && coordinate > high) return coordinate - high;
@@ -97,7 +96,7 @@ struct CellGrid {
     shift = 0.0;
     if (index >= 0 && index < counts[axis]) return true;
     if (!periodic[axis]) return false;
-    const double length = axis == 0 ? period.x : (axis == 1 ? period.y : period.z);
+    const double length = component(period, axis);
     if (index < 0) {
       index += counts[axis];
       shift = -length;

@@ -35,6 +35,12 @@ struct Vector3 {
 using Vector3f = Vector3<float>;
 using Vector3d = Vector3<double>;
 
+// The component of v on `axis` (0, 1, 2: x, y, z).
+template <class T>
+SCREE_HOSTDEVICE SCREE_FORCEINLINE T component(const Vector3<T>& v, int axis) {
+  return axis == 0 ? v.x : (axis == 1 ? v.y : v.z);
+}
+
 template <class T>
 SCREE_HOSTDEVICE SCREE_FORCEINLINE Vector3<T> operator+(const Vector3<T>& a, const Vector3<T>& b) {
   return {a.x + b.x, a.y + b.y, a.z + b.z};

@@ -54,21 +54,34 @@ void compare_with_brute_force(int dimensions, bool periodic, int cell_divisions)
   for (std::size_t j = 0; j < positions.size(); ++j) sorted[j] = positions[permutation[j]];
   REQUIRE(std::is_sorted(cells.begin(), cells.end()) == false);  // the input really was unsorted
 
-  PairSet walked, brute;
   const scree::CellNeighbourWalker walker{grid, cell_begin.data()};
-  for (std::uint32_t a = 0; a < sorted.size(); ++a) {
-    walker.for_each_segment(
-        sorted[a], [&](std::uint32_t begin, std::uint32_t end, const scree::Vector3d& shift) {
-          for (std::uint32_t b = begin; b < end; ++b) {
-            if (b == a) continue;
-            const scree::Vector3d r = sorted[a] - (sorted[b] + shift);
-            if (scree::squared_norm(r) < support * support) {
-              const bool inserted = walked.insert({permutation[a], permutation[b]}).second;
-              REQUIRE(inserted);  // no pair is visited twice
-            }
-          }
-        });
-  }
+  // The pairs within the support from each particle's position in `at` (sorted order), through
+  // the whole box (for_each_segment) or through the clipped rows (for_each_run_in_row); neither
+  // visits a pair twice.
+  const auto pairs_found = [&](const std::vector<scree::Vector3d>& at, bool by_rows) {
+    PairSet pairs;
+    for (std::uint32_t a = 0; a < at.size(); ++a) {
+      const auto keep = [&](std::uint32_t begin, std::uint32_t end, const scree::Vector3d& shift) {
+        for (std::uint32_t b = begin; b < end; ++b) {
+          if (b == a || scree::squared_norm(at[a] - (at[b] + shift)) >= support * support) continue;
+          const bool inserted = pairs.insert({permutation[a], permutation[b]}).second;
+          REQUIRE(inserted);
+        }
+      };
+      if (!by_rows) {
+        walker.for_each_segment(at[a], keep);
+        continue;
+      }
+      const scree::CellCoordinates centre = grid.cell_of(at[a]);
+      for (int row = 0; row < walker.row_count(); ++row)
+        walker.for_each_run_in_row(
+            at[a], centre, row,
+            [&](std::uint32_t begin, std::uint32_t end, const scree::Vector3d& shift,
+                const scree::CellCoordinates&) { keep(begin, end, shift); });
+    }
+    return pairs;
+  };
+  const PairSet walked = pairs_found(sorted, false);
   // The walk row by row (the CUDA backend's compacted pass), clipped to a sphere, visits part of
   // each of the same runs, in the same order, with the same shifts, and finds the same pairs.
   using Run = std::tuple<std::uint32_t, std::uint32_t, double, double, double, int, int, int>;
@@ -77,27 +90,6 @@ void compare_with_brute_force(int dimensions, bool periodic, int cell_divisions)
                    const scree::CellCoordinates& first) {
       runs.emplace_back(begin, end, shift.x, shift.y, shift.z, first.x, first.y, first.z);
     };
-  };
-  // The pairs within the support from each particle's position in `at` (sorted order), through
-  // the whole box or through the clipped rows.
-  const auto pairs_found = [&](const std::vector<scree::Vector3d>& at, bool by_rows) {
-    PairSet pairs;
-    for (std::uint32_t a = 0; a < at.size(); ++a) {
-      const auto keep = [&](std::uint32_t begin, std::uint32_t end, const scree::Vector3d& shift,
-                            const scree::CellCoordinates&) {
-        for (std::uint32_t b = begin; b < end; ++b)
-          if (b != a && scree::squared_norm(at[a] - (at[b] + shift)) < support * support)
-            pairs.insert({permutation[a], permutation[b]});
-      };
-      if (!by_rows) {
-        walker.for_each_run(at[a], keep);
-        continue;
-      }
-      const scree::CellCoordinates centre = grid.cell_of(at[a]);
-      for (int row = 0; row < walker.row_count(); ++row)
-        walker.for_each_run_in_row(at[a], centre, row, keep);
-    }
-    return pairs;
   };
   std::size_t rows_with_runs = 0, clipped_candidates = 0, box_candidates = 0;
   for (std::uint32_t a = 0; a < sorted.size(); ++a) {
@@ -140,6 +132,7 @@ void compare_with_brute_force(int dimensions, bool periodic, int cell_divisions)
   REQUIRE(moved_pairs.size() > positions.size());
   REQUIRE(pairs_found(moved, true) == moved_pairs);
   REQUIRE(rows_with_runs > sorted.size());
+  PairSet brute;
   for (std::uint32_t a = 0; a < positions.size(); ++a)
     for (std::uint32_t b = 0; b < positions.size(); ++b) {
       if (a == b) continue;

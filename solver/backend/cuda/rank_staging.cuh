@@ -37,7 +37,7 @@ constexpr std::uint8_t kLeavesDevice = 0xff;
 // p's coordinate on the interior's axis.
 __device__ __forceinline__ double interior_coordinate(const Vector3d& p,
                                                       const ExchangeInterior& interior) {
-  return interior.axis == 0 ? p.x : (interior.axis == 1 ? p.y : p.z);
+  return component(p, interior.axis);
 }
 
 // Whether p lies outside the interior.

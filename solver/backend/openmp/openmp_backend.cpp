@@ -58,11 +58,6 @@ struct PassLimits {
   double contact_time_step = 1e300;
 };
 
-// A position's coordinate on `axis` (0, 1, 2: x, y, z).
-double axis_component(const Vector3d& position, int axis) {
-  return axis == 0 ? position.x : axis == 1 ? position.y : position.z;
-}
-
 template <class T>
 void apply_permutation(std::vector<T>& values, const std::vector<std::uint32_t>& permutation,
                        std::size_t kept, std::vector<T>& scratch) {
@@ -470,7 +465,7 @@ class OpenmpBackend final : public Backend {
     inside_.clear();
     inside_members_.clear();
     for (const std::uint32_t i : owned_) {
-      const double c = axis_component(start_position_[i], interior.axis);
+      const double c = component(start_position_[i], interior.axis);
       if (c < interior.lower + margin || c >= interior.upper - margin) {
         near_cut_.push_back(i);
       } else if (advance_bodies && particle_type(state_.kind[i]) == ParticleType::body) {
@@ -515,7 +510,7 @@ class OpenmpBackend final : public Backend {
     check_particles(inside, check_time, report);
     inside_.insert(inside_.end(), inside_members_.begin(), inside_members_.end());
     for (const std::uint32_t i : inside_) {
-      const double c = axis_component(state_.position[i], interior.axis);
+      const double c = component(state_.position[i], interior.axis);
       if (drop_[i] == 0 && std::isfinite(c) && (c < interior.lower || c >= interior.upper)) {
         throw std::runtime_error(
             "a particle moved more than " + std::to_string(margin) +
