@@ -22,7 +22,7 @@ for binary in "${binaries[@]}"; do
 done
 cp -r "$build/tools" "$carry/"
 strip "$carry/tools/scree-gencase"
-for optional in shared prebuilt.tar.xz bodies; do
+for optional in shared prebuilt.tar.xz bodies cases; do
   [ -e "$build/$optional" ] && cp -r "$build/$optional" "$carry/"
 done
 # GPU ranks (gpu_rank_tests): the test, the solver built with MPI and Open MPI itself, compressed

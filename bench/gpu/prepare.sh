@@ -53,6 +53,11 @@ if [ -x "$geometry_build/gencase/scree-gencase" ]; then
     --cases cubes_dambreak,debrisflow --work /tmp/scree-prepare-cases > /dev/null
   find /tmp/scree-prebuilt -name "*.vtp" -delete -o -name "*.png" -delete
   tar -cJf "$build/prebuilt.tar.xz" -C /tmp/scree-prebuilt prebuilt
+  # gpu_rank_tests' dam break with cubes (meshes): run.sh takes it from $build/cases.
+  rm -rf "$build/cases/dambreak_bodies"
+  "$geometry_build/gencase/scree-gencase" tests/distributed/dambreak_bodies.xml \
+    "$build/cases/dambreak_bodies" --no-preview --quiet
+  rm -f "$build/cases/dambreak_bodies/body_surfaces.vtp"
 fi
 du -sh "$build"
 echo "carry '$build' (or the parts a script needs) and run: bench/gpu/run.sh $build, or bench/gpu/suite.sh $build"

@@ -18,7 +18,7 @@
 #   SCREE_BENCH_SANITIZE  1 also runs two small parity tests (fluid, bodies) under
 #                       compute-sanitizer memcheck
 set -uo pipefail
-cd "$(dirname "$0")/../.."
+cd "$(dirname "$0")/../.." || exit 1
 build=${1:-build-gpu}
 bash bench/gpu/unpack_carry.sh "$build"
 out=${OUT:-$PWD/out/gpu-bench}
@@ -42,8 +42,13 @@ missing=$(ldd "$build/solver/scree-solver" "$tools/scree-gencase" | grep "not fo
 if [ "${SCREE_BENCH_TESTS:-1}" != 0 ]; then
   "$tools/scree-gencase" cases/dambreak3d/case.xml "$work/cases/dambreak3d" --dp 0.02 --quiet &&
     "$tools/scree-gencase" cases/hydrostatic2d/case.xml "$work/cases/hydrostatic2d" --quiet &&
-    "$tools/scree-gencase" tests/distributed/dambreak_bodies.xml "$work/cases/dambreak_bodies" \
-      --no-preview --quiet ||
+    { # its cubes are meshes: prepare.sh builds it where gencase has the geometry libraries
+      if [ -d "$build/cases/dambreak_bodies" ]; then
+        rm -rf "$work/cases/dambreak_bodies" && cp -r "$build/cases/dambreak_bodies" "$work/cases/"
+      else
+        "$tools/scree-gencase" tests/distributed/dambreak_bodies.xml \
+          "$work/cases/dambreak_bodies" --no-preview --quiet
+      fi; } ||
     status=1
   for test in gpu_memory_tests gpu_body_parity_tests gpu_parity_tests; do
     echo "== $test"

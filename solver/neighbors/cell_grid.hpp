@@ -310,4 +310,23 @@ struct CellNeighbourWalker {
   }
 };
 
+// The CUDA backend's interaction passes walk as compute_fluid_rates's Walker: the rows of
+// CellNeighbourWalker clipped to the sphere (for_each_run_in_row), in the box walk's order, so
+// the pairs within the support and their sums are those of for_each_segment.
+struct ClippedNeighbourWalker {
+  CellNeighbourWalker walker;
+
+  template <class Visit>
+  SCREE_HOSTDEVICE SCREE_FORCEINLINE void for_each_segment(const Vector3d& position,
+                                                           Visit&& visit) const {
+    const CellCoordinates centre = walker.grid.cell_of(position);
+    const int rows = walker.row_count();
+    for (int row = 0; row < rows; ++row) {
+      walker.for_each_run_in_row(position, centre, row,
+                                 [&](std::uint32_t begin, std::uint32_t end, const Vector3d& shift,
+                                     const CellCoordinates&) { visit(begin, end, shift); });
+    }
+  }
+};
+
 }  // namespace scree

@@ -38,8 +38,13 @@ CudaMemoryPlan plan_cuda_memory(std::size_t particle_count, const SolverSettings
       std::max<std::size_t>(total_device_bytes / 50, std::size_t{256} << 20);
   const std::size_t usable = free_bytes > reserve ? free_bytes - reserve : 0;
   if (total > static_cast<double>(usable)) {
-    const std::size_t fit =
-        usable > plan.fixed_bytes ? (usable - plan.fixed_bytes) / plan.per_particle_bytes : 0;
+    // The count suggested leaves a further 1 % of the free memory: the driver takes some as the
+    // kernels load (lazy module loading, about 70 MiB on an H100), so that the count still fits
+    // when it is asked for.
+    const std::size_t margin = free_bytes / 100;
+    const std::size_t fit = usable > plan.fixed_bytes + margin
+                                ? (usable - plan.fixed_bytes - margin) / plan.per_particle_bytes
+                                : 0;
     throw CudaOutOfMemoryError(
         "GPU out of memory: " + std::to_string(particle_count) + " particles need " +
             gibibytes(plan.total_bytes) + " (" + std::to_string(plan.per_particle_bytes) +

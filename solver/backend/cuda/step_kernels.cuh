@@ -1,14 +1,13 @@
 // The kernels of one CUDA time step. Each is a thin loop body (one thread per particle) around the
 // shared HOSTDEVICE functions: CellGrid::cell_of, compute_fluid_rates, symplectic_predictor /
 // symplectic_corrector, verlet_update and check_particle. No physics formula lives here. The two
-// interaction kernels take compute_fluid_rates with its candidates compacted per warp
-// (compacted_rates.cuh).
+// interaction kernels walk the neighbour rows clipped to a sphere (ClippedNeighbourWalker,
+// cell_grid.hpp).
 #pragma once
 
 #include <cstdint>
 #include <cub/block/block_reduce.cuh>
 
-#include "solver/backend/cuda/compacted_rates.cuh"
 #include "solver/backend/cuda/device_particle_view.cuh"
 #include "solver/backend/particle_checks.hpp"
 #include "solver/integrators/symplectic.hpp"
@@ -131,16 +130,16 @@ __global__ void __launch_bounds__(kBlockSize)
     rates_kernel(DeviceParticleView particles, CellNeighbourWalker walker, FluidModel model,
                  Kernel kernel, std::uint32_t count, float4* __restrict__ rates,
                  StepCounters* counters, Vector3d* __restrict__ shift_velocities = nullptr) {
-  __shared__ KeptPairStorage<kBlockSize> kept;
   const std::uint32_t a = blockIdx.x * blockDim.x + threadIdx.x;
   float force = 0.0f;
   float viscous_rate = 0.0f;
-  // Every thread of the block walks (those past the last particle, or of the halo beyond reach,
-  // walk nothing and get zero rates, as OpenmpBackend::clear_rates): the warps vote.
-  const bool walks = a < count && !particles.beyond_reach(a);
-  const ParticleRates result = compute_fluid_rates_compacted<kShifting, kTensile>(
-      a < count ? a : 0u, walks, particles, walker, model, kernel, kept.column(threadIdx.x));
   if (a < count) {
+    // The halo beyond reach walks nothing (its sums are empty, as OpenmpBackend::clear_rates).
+    const ParticleRates result =
+        particles.beyond_reach(a)
+            ? FluidRatesSum<kShifting, kTensile, Kernel>(a, particles, model, kernel).finish(model)
+            : compute_fluid_rates<kShifting, kTensile>(a, particles, ClippedNeighbourWalker{walker},
+                                                       model, kernel);
     rates[a] = make_float4(result.acceleration.x, result.acceleration.y, result.acceleration.z,
                            result.density_rate);
     if constexpr (kShifting) {
@@ -222,13 +221,10 @@ __global__ void __launch_bounds__(kBlockSize)
                      ParticleLimits limits, Vector3d* __restrict__ positions,
                      float4* __restrict__ velocity_density, std::uint8_t* __restrict__ flags,
                      StepCounters* counters, BodyCoupling coupling = {}, PassGroup pass = {}) {
-  __shared__ KeptPairStorage<kBlockSize> kept;
   const std::uint32_t a = blockIdx.x * blockDim.x + threadIdx.x;
-  const bool active = a < count && !half_particles.in_halo(a) && pass.contains(a);
-  // Every thread walks (the inactive ones nothing): the warps vote in the walk.
-  const ParticleRates rates = compute_fluid_rates_compacted<kShifting, kTensile>(
-      a < count ? a : 0u, active, half_particles, walker, model, kernel, kept.column(threadIdx.x));
-  if (!active) return;
+  if (a >= count || half_particles.in_halo(a) || !pass.contains(a)) return;
+  const ParticleRates rates = compute_fluid_rates<kShifting, kTensile>(
+      a, half_particles, ClippedNeighbourWalker{walker}, model, kernel);
   const std::uint32_t kind = half_particles.kind(a);
   ParticleSnapshot end = symplectic_corrector(
       load_snapshot(positions, velocity_density, a), half_particles.density(a), rates.acceleration,
