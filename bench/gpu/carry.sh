@@ -15,7 +15,8 @@ baselines=("${@:3}")
 rm -rf "$carry"
 mkdir -p "$carry/solver" "$carry/tests/gpu" "$carry/validation/dem"
 binaries=(solver/scree-solver tests/gpu/gpu_parity_tests tests/gpu/gpu_body_parity_tests
-  tests/gpu/gpu_memory_tests validation/scree-measure validation/dem/scree-validate-dem)
+  tests/gpu/gpu_memory_tests tests/gpu/gpu_validation_tests validation/scree-measure
+  validation/dem/scree-validate-dem)
 for binary in "${binaries[@]}"; do
   cp "$build/$binary" "$carry/$binary"
   strip "$carry/$binary"

@@ -4,9 +4,11 @@
 # Each case gets SCREE_SANITIZER_LIMIT seconds (default 240); a case cut off by the limit is reported
 # as such, not as clean. Needs the folder of bench/gpu/prepare.sh and the small cases that
 # bench/gpu/run.sh builds (SCREE_GPU_CASES, built here when missing).
+# SCREE_SANITIZER_CASES (an extended regular expression) keeps only the test cases whose names
+# match it, e.g. to give the long ones a longer limit alone.
 # Usage (GPU machine, repository root): bench/gpu/racecheck.sh [build folder]
 set -uo pipefail
-cd "$(dirname "$0")/../.."
+cd "$(dirname "$0")/../.." || exit 1
 build=${1:-build-gpu}
 tool=${SCREE_SANITIZER_TOOL:-racecheck}
 limit=${SCREE_SANITIZER_LIMIT:-240}
@@ -28,6 +30,7 @@ for test in gpu_parity_tests gpu_body_parity_tests gpu_memory_tests; do
   [ -x "$binary" ] || continue
   while IFS= read -r name; do
     [ -n "$name" ] || continue
+    [[ -z "${SCREE_SANITIZER_CASES:-}" ]] || grep -qE "$SCREE_SANITIZER_CASES" <<< "$name" || continue
     # A comma separates test specs on Catch2's command line: match up to it, then a wildcard.
     [[ "$name" == *,* ]] && name="${name%%,*}*"
     log="$out/${test}__$(echo "$name" | tr -c 'A-Za-z0-9' '_' | cut -c1-60).log"

@@ -4,16 +4,10 @@
 // contiguous run of particles: the walk visits (2k+1)^2 runs in 3D, 2k+1 in 2D, where the cell
 // size is (kernel support)/k.
 //
-// The row walk of the CUDA backend's interaction passes (CellNeighbourWalker::for_each_run_in_row)
-// clips its runs to a sphere around the particle: a row whose cells all lie farther than its
-// radius in y and z is skipped, and each row keeps only the x cells that meet the sphere's chord
-// through it. The radius is the grid's reach (k cells, at least the kernel support) and a
-// twentieth more, for the particles' motion since the sort (below). With cells of h and a support
-// of 2h that visits 92 of the 125 cells on average (92 h^3 of candidate volume against 125 h^3 for
-// the box and 33.5 h^3 for the support's sphere), and finds the same pairs within the support in
-// the same order. The CPU backend walks the whole box (for_each_run): its pre-filter reads the
-// cell-local positions of whole runs (openmp/candidate_filter.hpp), and the clipped runs measured
-// no faster there (docs/benchmarks.md).
+// Both backends walk the whole box of cells. Clipping it to a sphere around the particle (92 of
+// the 125 cells of h for a support of 2h) measured no faster on either: on the GPU the threads of
+// a warp then walk different rows and diverge, on the CPU the pre-filter reads whole runs
+// (docs/benchmarks.md).
 #pragma once
 
 #include <cmath>
@@ -66,30 +60,6 @@ struct CellGrid {
     return linear_index(c.x, c.y, c.z);
   }
 
-  // The radius the walk covers: k cells on every searched axis (at least the kernel support;
-  // more on a periodic axis, whose cells are stretched to fit the period).
-  SCREE_HOSTDEVICE SCREE_FORCEINLINE double reach() const {
-    double smallest = 1e300;
-    for (int axis = 0; axis < 3; ++axis) {
-      const double covered = search_range[axis] * component(cell_size, axis);
-      if (search_range[axis] > 0 && covered < smallest) smallest = covered;
-    }
-    return smallest;
-  }
-
-  // The distance along `axis` from `coordinate` to the slab of cells with (unwrapped) index
-  // `index`, whose wrapped index is `wrapped`. The first and last cells of an axis reach to
-  // infinity outside it: cell_of clamps a position outside the domain into them.
-  SCREE_HOSTDEVICE SCREE_FORCEINLINE double slab_distance(int axis, int index, int wrapped,
-                                                          double coordinate) const {
-    const double size = component(cell_size, axis);
-    const double low = component(origin, axis) + index * size;
-    const double high = low + size;
-    if (wrapped > 0 && coordinate < low) return low - coordinate;
-    if (wrapped < counts[axis] - 1 && coordinate > high) return coordinate - high;
-    return 0.0;
-  }
-
   // Wraps a cell index on a periodic axis; returns false if a non-periodic index is outside.
   // `shift` receives the offset to add to a neighbour's position (its periodic image).
   SCREE_HOSTDEVICE SCREE_FORCEINLINE bool wrap(int axis, int& index, double& shift) const {
@@ -110,7 +80,7 @@ struct CellGrid {
 
 // The periodic image of a run of the walk (its `shift`) in one byte: each axis's shift (-1, 0,
 // +1 periods) in base 3. Kept with candidates that are visited again later (DEM contact
-// candidates, the GPU's compacted pairs).
+// candidates).
 SCREE_HOSTDEVICE SCREE_FORCEINLINE std::uint8_t encode_image(const Vector3d& shift) {
   const int x = shift.x > 0.0 ? 2 : (shift.x < 0.0 ? 0 : 1);
   const int y = shift.y > 0.0 ? 2 : (shift.y < 0.0 ? 0 : 1);
@@ -203,60 +173,6 @@ struct CellNeighbourWalker {
              const CellCoordinates&) { visit(begin, end, shift); });
   }
 
-  // The walk row by row and clipped to a sphere (top of this file), for callers that go through
-  // the rows in step (the CUDA backend's compacted pass: every thread of a warp at the same row,
-  // compacted_rates.cuh). Row r of row_count() is dz = r / (2k_y + 1) - k_z,
-  // dy = r % (2k_y + 1) - k_y: rows 0, 1, ... visit parts of for_each_run's runs, in its order; a
-  // row outside a non-periodic domain or beyond the sphere around `position` (whose cell is
-  // `centre`) has none.
-  //
-  // The sphere's radius is 1.05 grid.reach(). The cells are those of the sort, but the half-step
-  // pass walks from the predicted positions: a partner may have left its cell by half a step's
-  // motion, v dt / 2 = CFL h v / (2 (c + v)), under 0.05 h for a weakly compressible flow
-  // (v < c / 10) up to CFL 1. The twentieth of the reach (0.1 h for k = 2 cells of h) covers
-  // that, so that the pairs within the support are those of the whole box, and the sums those
-  // of compute_fluid_rates bit for bit.
-  SCREE_HOSTDEVICE SCREE_FORCEINLINE int row_count() const {
-    return (2 * grid.search_range[1] + 1) * (2 * grid.search_range[2] + 1);
-  }
-  template <class Visit>
-  SCREE_HOSTDEVICE SCREE_FORCEINLINE void for_each_run_in_row(const Vector3d& position,
-                                                              const CellCoordinates& centre,
-                                                              int row, Visit&& visit) const {
-    const int width = 2 * grid.search_range[1] + 1;
-    const int index_z = centre.z + row / width - grid.search_range[2];
-    const int index_y = centre.y + row % width - grid.search_range[1];
-    int cell_z = index_z, cell_y = index_y;
-    double shift_z, shift_y;
-    if (!grid.wrap(2, cell_z, shift_z) || !grid.wrap(1, cell_y, shift_y)) return;
-    // The chord of the sphere through the row: what is left of the radius after the distances
-    // in y and z to the row's cells (the margin also covers the rounding of cell_of and of the
-    // callers' float distance test).
-    const double distance_y = grid.slab_distance(1, index_y, cell_y, position.y);
-    const double distance_z = grid.slab_distance(2, index_z, cell_z, position.z);
-    const double radius = grid.reach() * 1.05;
-    const double chord_squared =
-        radius * radius - distance_y * distance_y - distance_z * distance_z;
-    if (chord_squared < 0.0) return;
-    int low_x = -grid.search_range[0], high_x = grid.search_range[0];
-    const double offset = position.x - grid.origin.x;
-    const double last = grid.counts[0] - 1;
-    // Outside a periodic x axis the position's cell is not its floor: keep the whole row.
-    if (!grid.periodic[0] || (offset >= 0.0 && offset * grid.inverse_cell_size.x < last + 1.0)) {
-      const double half_chord = sqrt(chord_squared);
-      double first = floor((offset - half_chord) * grid.inverse_cell_size.x);
-      double final = floor((offset + half_chord) * grid.inverse_cell_size.x);
-      if (!grid.periodic[0]) {  // cell_of clamps: so does the chord
-        first = first < 0.0 ? 0.0 : (first > last ? last : first);
-        final = final < 0.0 ? 0.0 : (final > last ? last : final);
-      }
-      const double from = first - centre.x, to = final - centre.x;
-      if (from > low_x) low_x = static_cast<int>(from);
-      if (to < high_x) high_x = static_cast<int>(to);
-    }
-    visit_row(centre.x, low_x, high_x, cell_y, cell_z, shift_y, shift_z, visit);
-  }
-
  private:
   // The runs of row (cell_y, cell_z) from x cell centre_x + low_x to centre_x + high_x: one run,
   // or with periodic x up to three (inside, wrapped below, wrapped above).
@@ -306,25 +222,6 @@ struct CellNeighbourWalker {
         if (!grid.wrap(1, cell_y, shift_y)) continue;
         visit_row(centre.x, low[0], high[0], cell_y, cell_z, shift_y, shift_z, visit);
       }
-    }
-  }
-};
-
-// The CUDA backend's interaction passes walk as compute_fluid_rates's Walker: the rows of
-// CellNeighbourWalker clipped to the sphere (for_each_run_in_row), in the box walk's order, so
-// the pairs within the support and their sums are those of for_each_segment.
-struct ClippedNeighbourWalker {
-  CellNeighbourWalker walker;
-
-  template <class Visit>
-  SCREE_HOSTDEVICE SCREE_FORCEINLINE void for_each_segment(const Vector3d& position,
-                                                           Visit&& visit) const {
-    const CellCoordinates centre = walker.grid.cell_of(position);
-    const int rows = walker.row_count();
-    for (int row = 0; row < rows; ++row) {
-      walker.for_each_run_in_row(position, centre, row,
-                                 [&](std::uint32_t begin, std::uint32_t end, const Vector3d& shift,
-                                     const CellCoordinates&) { visit(begin, end, shift); });
     }
   }
 };

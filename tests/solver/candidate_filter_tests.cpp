@@ -1,15 +1,13 @@
 // The CPU backend's candidate pre-filter (solver/backend/openmp/candidate_filter.hpp): it keeps
 // exactly the pairs a brute-force N^2 search finds (periodic images included), also far from
 // the origin where plain float coordinates would lose the distances, and the filtered pass gives
-// the rates of the shared compute_fluid_rates up to round-off. The GPU's compacted walk
-// (solver/backend/compacted_rates.hpp), driven here as a warp of 32 lanes, gives its sums exactly.
+// the rates of the shared compute_fluid_rates up to round-off.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <set>
 #include <utility>
 #include <vector>
 
-#include "solver/backend/compacted_rates.hpp"
 #include "solver/backend/openmp/candidate_filter.hpp"
 #include "solver/backend/solver_settings.hpp"
 #include "solver/neighbors/counting_sort.hpp"
@@ -185,88 +183,4 @@ TEST_CASE("candidate pre-filter keeps the brute-force pairs and the shared rates
     for (bool periodic : {false, true})
       for (int divisions : {1, 2})
         for (double offset : {0.0, 1.0e4}) check_filter(dimensions, periodic, divisions, offset);
-}
-
-namespace {
-
-// The compacted walk of every particle, 32 lanes at a time as the GPU's warps take them: every
-// lane filters a row, then all evaluate their kept pairs when any lane is over the flush level
-// (the warp's vote) and after the last row. Returns the rates; `lone_evaluations` counts the
-// columns that filled inside a row.
-std::vector<scree::ParticleRates> compacted_rates(const SortedParticles& particles,
-                                                  const scree::CellNeighbourWalker& walker,
-                                                  const scree::WendlandC2Kernel& kernel,
-                                                  int& lone_evaluations) {
-  using Walk = scree::CompactedRates<false, false, scree::WendlandC2Kernel, SortedParticles>;
-  constexpr int kLanes = 32;
-  const scree::FluidModel& model = particles.settings.model;
-  const std::uint32_t count = static_cast<std::uint32_t>(particles.positions.size());
-  std::vector<std::uint32_t> index(scree::kKeptPairs * kLanes);
-  std::vector<std::uint8_t> image(scree::kKeptPairs * kLanes);
-  std::vector<scree::ParticleRates> rates(count);
-  lone_evaluations = 0;
-  for (std::uint32_t first = 0; first < count; first += kLanes) {
-    std::vector<Walk> lanes;
-    lanes.reserve(kLanes);
-    for (int lane = 0; lane < kLanes; ++lane) {
-      const bool active = first + lane < count;
-      lanes.emplace_back(active ? first + lane : 0u, active, particles, walker, model, kernel,
-                         scree::KeptPairColumn{index.data() + lane, image.data() + lane, kLanes});
-    }
-    const int rows = walker.row_count();
-    for (int row = 0; row < rows; ++row) {
-      bool vote = false;
-      for (Walk& lane : lanes) {
-        lane.filter_row(row);
-        vote = vote || lane.over_flush_level();
-      }
-      if (vote || row == rows - 1)
-        for (Walk& lane : lanes) lane.evaluate_kept();
-    }
-    for (int lane = 0; lane < kLanes && first + lane < count; ++lane) {
-      rates[first + lane] = lanes[lane].sum.finish(model);
-      lone_evaluations += lanes[lane].lone_evaluations;
-    }
-  }
-  return rates;
-}
-
-void check_compacted(int dimensions, bool periodic, int cell_divisions, std::size_t count,
-                     bool require_lone_evaluations) {
-  INFO("dimensions " << dimensions << " periodic " << periodic << " divisions " << cell_divisions
-                     << " particles " << count);
-  const SortedParticles particles =
-      make_particles(dimensions, periodic, cell_divisions, 0.0, count);
-  const scree::FluidModel& model = particles.settings.model;
-  const scree::CellNeighbourWalker walker{particles.settings.grid, particles.cell_begin.data()};
-  const auto kernel = scree::WendlandC2Kernel::make(model.smoothing_length, dimensions);
-  int lone_evaluations = 0;
-  const std::vector<scree::ParticleRates> compacted =
-      compacted_rates(particles, walker, kernel, lone_evaluations);
-  std::size_t moving = 0;
-  for (std::uint32_t a = 0; a < count; ++a) {
-    const scree::ParticleRates reference =
-        scree::compute_fluid_rates(a, particles, walker, model, kernel);
-    INFO("particle " << a);
-    REQUIRE(compacted[a].acceleration.x == reference.acceleration.x);
-    REQUIRE(compacted[a].acceleration.y == reference.acceleration.y);
-    REQUIRE(compacted[a].acceleration.z == reference.acceleration.z);
-    REQUIRE(compacted[a].density_rate == reference.density_rate);
-    REQUIRE(compacted[a].maximum_viscous_rate == reference.maximum_viscous_rate);
-    moving += reference.density_rate != 0.0f;
-  }
-  REQUIRE(moving > count / 2);  // the sums are not trivially zero
-  INFO("columns filled inside a row: " << lone_evaluations);
-  if (require_lone_evaluations) REQUIRE(lone_evaluations > 0);
-}
-
-}  // namespace
-
-TEST_CASE("the GPU's compacted walk gives compute_fluid_rates's sums exactly", "[neighbours]") {
-  for (int dimensions : {2, 3})
-    for (bool periodic : {false, true})
-      for (int divisions : {1, 2}) check_compacted(dimensions, periodic, divisions, 700, false);
-  // Dense enough (~270 neighbours in 3D) that some columns fill inside a row.
-  check_compacted(3, true, 2, 7000, true);
-  check_compacted(3, false, 1, 7000, true);
 }

@@ -1,8 +1,6 @@
 // The kernels of one CUDA time step. Each is a thin loop body (one thread per particle) around the
 // shared HOSTDEVICE functions: CellGrid::cell_of, compute_fluid_rates, symplectic_predictor /
-// symplectic_corrector, verlet_update and check_particle. No physics formula lives here. The two
-// interaction kernels walk the neighbour rows clipped to a sphere (ClippedNeighbourWalker,
-// cell_grid.hpp).
+// symplectic_corrector, verlet_update and check_particle. No physics formula lives here.
 #pragma once
 
 #include <cstdint>
@@ -138,8 +136,7 @@ __global__ void __launch_bounds__(kBlockSize)
     const ParticleRates result =
         particles.beyond_reach(a)
             ? FluidRatesSum<kShifting, kTensile, Kernel>(a, particles, model, kernel).finish(model)
-            : compute_fluid_rates<kShifting, kTensile>(a, particles, ClippedNeighbourWalker{walker},
-                                                       model, kernel);
+            : compute_fluid_rates<kShifting, kTensile>(a, particles, walker, model, kernel);
     rates[a] = make_float4(result.acceleration.x, result.acceleration.y, result.acceleration.z,
                            result.density_rate);
     if constexpr (kShifting) {
@@ -223,8 +220,8 @@ __global__ void __launch_bounds__(kBlockSize)
                      StepCounters* counters, BodyCoupling coupling = {}, PassGroup pass = {}) {
   const std::uint32_t a = blockIdx.x * blockDim.x + threadIdx.x;
   if (a >= count || half_particles.in_halo(a) || !pass.contains(a)) return;
-  const ParticleRates rates = compute_fluid_rates<kShifting, kTensile>(
-      a, half_particles, ClippedNeighbourWalker{walker}, model, kernel);
+  const ParticleRates rates =
+      compute_fluid_rates<kShifting, kTensile>(a, half_particles, walker, model, kernel);
   const std::uint32_t kind = half_particles.kind(a);
   ParticleSnapshot end = symplectic_corrector(
       load_snapshot(positions, velocity_density, a), half_particles.density(a), rates.acceleration,
