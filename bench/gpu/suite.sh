@@ -6,7 +6,9 @@
 # benchmark (bench/gpu/run.sh, with the carried baseline solver beside it) and the bodies
 # benchmark (bench/gpu/bodies.sh); then the GPU validation runs (validation/validate.py --gpu)
 # until SCREE_SUITE_VALIDATION_SECONDS. Each part writes under $OUT as it goes, so a call cut
-# short keeps what finished.
+# short keeps what finished: a summary per part ($OUT/<part>.txt) and, since the device tool
+# brings back at most 8 files, everything else (records, logs) in $OUT/results.tar.gz, packed
+# again after each part; at the end the packed folders are removed from $OUT.
 # Usage (GPU machine, repository root): bench/gpu/suite.sh [build folder]
 # Environment: OUT; SCREE_SUITE_TESTS (0: skip the GPU tests, e.g. when run.sh ran them in an
 #   earlier call); SCREE_SUITE_SANITIZERS (default "racecheck memcheck"; " " for none);
@@ -28,6 +30,18 @@ mkdir -p "$cases"
 "$build/tools/scree-gencase" cases/hydrostatic2d/case.xml "$cases/hydrostatic2d" --quiet
 start=$(date +%s)
 stamp() { echo "[$(($(date +%s) - start)) s] $*"; }
+# The folders under $OUT into one archive (written aside, then renamed: never half a file).
+pack() {
+  local folders=()
+  for folder in "$out"/*/; do [ -d "$folder" ] && folders+=("$(basename "$folder")"); done
+  [ "${#folders[@]}" -gt 0 ] || return 0
+  tar -czf "$out/.results.tar.gz" -C "$out" "${folders[@]}" && mv "$out/.results.tar.gz" "$out/results.tar.gz"
+}
+finish() {
+  stamp "done"
+  pack && for folder in "$out"/*/; do rm -rf "$folder"; done
+  exit 0
+}
 
 stamp "tests, sanitizers and buoyancy at once"
 tests=
@@ -62,6 +76,7 @@ for entry in "${sanitizers[@]}"; do
   wait "${entry#*:}"; stamp "${entry%%:*} done (exit $?)"
   tail -12 "$out/${entry%%:*}.txt"
 done
+pack
 
 # The baseline solvers carried by bench/gpu/carry.sh run beside this one in the dam-break
 # benchmark, and in the bodies benchmark when there is one.
@@ -83,22 +98,29 @@ if [ -n "${dps// /}" ]; then
   SCREE_BENCH_TESTS=0 SCREE_BENCH_DPS="$dps" SCREE_BENCH_STEPS="${SCREE_SUITE_STEPS:-150 100}" \
     OUT="$out/dambreak" bench/gpu/run.sh "$build" > "$out/dambreak.txt" 2>&1
   tail -8 "$out/dambreak.txt"
+  pack
 fi
 if [ "${SCREE_SUITE_BODIES:-1}" != 0 ]; then
   stamp "bodies benchmark"
   SCREE_BENCH_BASELINE=$bodies_baseline OUT="$out/bodies" bench/gpu/bodies.sh "$build" 100 \
     > "$out/bodies.txt" 2>&1
   tail -7 "$out/bodies.txt"
+  pack
 fi
 
-[ "${SCREE_SUITE_VALIDATION_SECONDS:-240}" = 0 ] && { stamp "done"; exit 0; }
+[ "${SCREE_SUITE_VALIDATION_SECONDS:-240}" = 0 ] && finish
 stamp "validation"
 [ -f "$build/prebuilt.tar.xz" ] &&
   python3 -c "import sys, tarfile; tarfile.open(sys.argv[1]).extractall('/tmp')" "$build/prebuilt.tar.xz"
+# The records so far are packed every minute, in case the call itself is cut short.
+(while sleep 60; do pack; done) &
+packer=$!
 timeout "${SCREE_SUITE_VALIDATION_SECONDS:-240}" python3 validation/validate.py --gpu --build "$build" \
   --work /tmp/scree-suite-validation --results "$out/validation/results" --shared "$build/shared" \
   --prebuilt /tmp/prebuilt --no-dem \
   --cases "${SCREE_SUITE_CASES:-dambreak2d,hydrostatic2d,taylor_green,rotating_patch,cubes_dambreak,debrisflow}" \
   > "$out/validation.txt" 2>&1
 stamp "validation done (exit $?)"
+kill "$packer" 2> /dev/null
 grep -E "pass|FAIL|variant|skipped" "$out/validation.txt" | tail -30
+finish
