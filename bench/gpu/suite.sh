@@ -6,23 +6,25 @@
 # benchmark (bench/gpu/run.sh, with the carried baseline solver beside it) and the bodies
 # benchmark (bench/gpu/bodies.sh); then the GPU validation runs (validation/validate.py --gpu)
 # until SCREE_SUITE_VALIDATION_SECONDS. Each part writes under $OUT as it goes, so a call cut
-# short keeps what finished: a summary per part ($OUT/<part>.txt) and, since the device tool
-# brings back at most 8 files, everything else (records, logs) in $OUT/results.tar.gz, packed
-# again after each part; at the end the packed folders are removed from $OUT.
+# short keeps what finished: since the device tool brings back at most 8 files, the logs of the
+# parts ($OUT/logs/<part>.txt) and everything else (records, details) go into
+# $OUT/results.tar.gz, packed again after each part; at the end the packed folders are removed.
 # Usage (GPU machine, repository root): bench/gpu/suite.sh [build folder]
 # Environment: OUT; SCREE_SUITE_TESTS (0: skip the GPU tests, e.g. when run.sh ran them in an
 #   earlier call); SCREE_SUITE_SANITIZERS (default "racecheck memcheck"; " " for none);
 #   SCREE_SANITIZER_LIMIT (seconds per test case, default 200); SCREE_SUITE_SIDES (buoyancy cube
 #   sides, default 12,16,20; " " skips it); SCREE_SUITE_DPS / SCREE_SUITE_STEPS (dam-break
 #   benchmark, default "0.006 0.004" / "150 100"; " " skips it); SCREE_SUITE_BODIES (0 skips the
-#   bodies benchmark); SCREE_SUITE_CASES (validate.py --cases, default the 2D cases, cubes and
+#   bodies benchmark); SCREE_SUITE_PROFILE (1: Nsight Compute on the interaction passes,
+#   bench/gpu/profile.sh, after the benchmarks); SCREE_SUITE_CASES (validate.py --cases, default the 2D cases, cubes and
 #   debris flow); SCREE_SUITE_VALIDATION_SECONDS (default 240; 0 skips the validation).
 set -uo pipefail
 cd "$(dirname "$0")/../.." || exit 1
 build=${1:-build-gpu}
 bash bench/gpu/unpack_carry.sh "$build"
 out=${OUT:-$PWD/out/gpu-suite}
-mkdir -p "$out"
+logs=$out/logs  # each part's log (the call's output shows their ends)
+mkdir -p "$logs"
 export LD_LIBRARY_PATH="$PWD/$build/tools/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
 cases=/tmp/scree-suite-cases
 mkdir -p "$cases"
@@ -47,34 +49,34 @@ stamp "tests, sanitizers and buoyancy at once"
 tests=
 if [ "${SCREE_SUITE_TESTS:-1}" != 0 ]; then
   (SCREE_BENCH_VALIDATION=0 SCREE_BENCH_DPS=" " SCREE_BENCH_WORK=/tmp/scree-suite-tests \
-    OUT="$out/tests" OMP_NUM_THREADS=4 bench/gpu/run.sh "$build" > "$out/tests.txt" 2>&1) &
+    OUT="$out/tests" OMP_NUM_THREADS=4 bench/gpu/run.sh "$build" > "$logs/tests.txt" 2>&1) &
   tests=$!
 fi
 sanitizers=()
 for tool in ${SCREE_SUITE_SANITIZERS:-racecheck memcheck}; do
   (SCREE_SANITIZER_TOOL=$tool SCREE_GPU_CASES="$cases" \
     SCREE_SANITIZER_LIMIT=${SCREE_SANITIZER_LIMIT:-200} OUT="$out/sanitizer" \
-    bench/gpu/racecheck.sh "$build" > "$out/$tool.txt" 2>&1) &
+    bench/gpu/racecheck.sh "$build" > "$logs/$tool.txt" 2>&1) &
   sanitizers+=("$tool:$!")
 done
 buoyancy=
 sides=${SCREE_SUITE_SIDES:-12,16,20}
 if [ -n "${sides// /}" ]; then
   ("$build/validation/dem/scree-validate-dem" --case buoyancy --backend gpu \
-    --buoyancy-sides "$sides" --output "$out/dem" > "$out/buoyancy.txt" 2>&1) &
+    --buoyancy-sides "$sides" --output "$out/dem" > "$logs/buoyancy.txt" 2>&1) &
   buoyancy=$!
 fi
 if [ -n "$tests" ]; then
   wait $tests; stamp "tests done (exit $?)"
-  grep -E "test cases|assertions|FAILED|skipped|^== " "$out/tests.txt"
+  grep -E "test cases|assertions|FAILED|skipped|^== " "$logs/tests.txt"
 fi
 if [ -n "$buoyancy" ]; then
   wait $buoyancy; stamp "buoyancy done (exit $?)"
-  grep -E "buoyancy" "$out/buoyancy.txt"
+  grep -E "buoyancy" "$logs/buoyancy.txt"
 fi
 for entry in "${sanitizers[@]}"; do
   wait "${entry#*:}"; stamp "${entry%%:*} done (exit $?)"
-  tail -12 "$out/${entry%%:*}.txt"
+  tail -12 "$logs/${entry%%:*}.txt"
 done
 pack
 
@@ -96,18 +98,24 @@ dps=${SCREE_SUITE_DPS:-0.006 0.004}
 if [ -n "${dps// /}" ]; then
   stamp "dam-break benchmark"
   SCREE_BENCH_TESTS=0 SCREE_BENCH_DPS="$dps" SCREE_BENCH_STEPS="${SCREE_SUITE_STEPS:-150 100}" \
-    OUT="$out/dambreak" bench/gpu/run.sh "$build" > "$out/dambreak.txt" 2>&1
-  tail -8 "$out/dambreak.txt"
+    OUT="$out/dambreak" bench/gpu/run.sh "$build" > "$logs/dambreak.txt" 2>&1
+  tail -8 "$logs/dambreak.txt"
   pack
 fi
 if [ "${SCREE_SUITE_BODIES:-1}" != 0 ]; then
   stamp "bodies benchmark"
   SCREE_BENCH_BASELINE=$bodies_baseline OUT="$out/bodies" bench/gpu/bodies.sh "$build" 100 \
-    > "$out/bodies.txt" 2>&1
-  tail -7 "$out/bodies.txt"
+    > "$logs/bodies.txt" 2>&1
+  tail -7 "$logs/bodies.txt"
   pack
 fi
 
+if [ "${SCREE_SUITE_PROFILE:-0}" = 1 ]; then
+  stamp "Nsight Compute profile"
+  OUT="$out/profile" bench/gpu/profile.sh "$build" > "$logs/profile.txt" 2>&1
+  tail -30 "$logs/profile.txt"
+  pack
+fi
 [ "${SCREE_SUITE_VALIDATION_SECONDS:-240}" = 0 ] && finish
 stamp "validation"
 [ -f "$build/prebuilt.tar.xz" ] &&
@@ -119,8 +127,8 @@ timeout "${SCREE_SUITE_VALIDATION_SECONDS:-240}" python3 validation/validate.py 
   --work /tmp/scree-suite-validation --results "$out/validation/results" --shared "$build/shared" \
   --prebuilt /tmp/prebuilt --no-dem \
   --cases "${SCREE_SUITE_CASES:-dambreak2d,hydrostatic2d,taylor_green,rotating_patch,cubes_dambreak,debrisflow}" \
-  > "$out/validation.txt" 2>&1
+  > "$logs/validation.txt" 2>&1
 stamp "validation done (exit $?)"
 kill "$packer" 2> /dev/null
-grep -E "pass|FAIL|variant|skipped" "$out/validation.txt" | tail -30
+grep -E "pass|FAIL|variant|skipped" "$logs/validation.txt" | tail -30
 finish
