@@ -37,7 +37,9 @@ pack() {
   local folders=()
   for folder in "$out"/*/; do [ -d "$folder" ] && folders+=("$(basename "$folder")"); done
   [ "${#folders[@]}" -gt 0 ] || return 0
-  tar -czf "$out/.results.tar.gz" -C "$out" "${folders[@]}" && mv "$out/.results.tar.gz" "$out/results.tar.gz"
+  local packed
+  packed=$(mktemp "$out/.results.XXXXXX") &&
+    tar -czf "$packed" -C "$out" "${folders[@]}" && mv "$packed" "$out/results.tar.gz"
 }
 finish() {
   stamp "done"
@@ -121,7 +123,10 @@ stamp "validation"
 [ -f "$build/prebuilt.tar.xz" ] &&
   python3 -c "import sys, tarfile; tarfile.open(sys.argv[1]).extractall('/tmp')" "$build/prebuilt.tar.xz"
 # The records so far are packed every minute, in case the call itself is cut short.
-(while sleep 60; do pack; done) &
+(while [ ! -e "$out/.validation-done" ]; do
+  for _ in $(seq 12); do [ -e "$out/.validation-done" ] && break; sleep 5; done
+  pack
+done) &
 packer=$!
 timeout "${SCREE_SUITE_VALIDATION_SECONDS:-240}" python3 validation/validate.py --gpu --build "$build" \
   --work /tmp/scree-suite-validation --results "$out/validation/results" --shared "$build/shared" \
@@ -129,6 +134,7 @@ timeout "${SCREE_SUITE_VALIDATION_SECONDS:-240}" python3 validation/validate.py 
   --cases "${SCREE_SUITE_CASES:-dambreak2d,hydrostatic2d,taylor_green,rotating_patch,cubes_dambreak,debrisflow}" \
   > "$logs/validation.txt" 2>&1
 stamp "validation done (exit $?)"
-kill "$packer" 2> /dev/null
+touch "$out/.validation-done" && wait "$packer"
+rm -f "$out/.validation-done"
 grep -E "pass|FAIL|variant|skipped" "$logs/validation.txt" | tail -30
 finish
