@@ -132,7 +132,9 @@ __global__ void __launch_bounds__(kBlockSize)
   float force = 0.0f;
   float viscous_rate = 0.0f;
   if (a < count) {
-    // The halo beyond reach walks nothing (its sums are empty, as OpenmpBackend::clear_rates).
+    // The halo beyond reach walks nothing: its sums are empty, so a fluid copy gets gravity alone
+    // (OpenmpBackend::clear_rates zeroes its far halo instead). No owned particle reads these
+    // copies in either pass, and the next exchange replaces them.
     const ParticleRates result =
         particles.beyond_reach(a)
             ? FluidRatesSum<kShifting, kTensile, Kernel>(a, particles, model, kernel).finish(model)
