@@ -30,6 +30,12 @@ std::string format_run_summary(const RunSummary& s) {
   out << "  \"dt\": {\"min\": " << json_number(s.dt_min) << ", \"mean\": " << json_number(s.dt_mean)
       << ", \"max\": " << json_number(s.dt_max) << ", \"steps_at_dt_min\": " << s.steps_at_dt_min
       << "},\n";
+  // Mean over the steps of all runs of this output folder (the totals survive a restart).
+  const double substeps_mean =
+      s.steps > 0 ? static_cast<double>(s.dem_substeps_total) / static_cast<double>(s.steps) : 0.0;
+  out << "  \"dem_substeps\": {\"total\": " << s.dem_substeps_total
+      << ", \"mean\": " << json_number(substeps_mean) << ", \"max\": " << s.dem_substeps_max
+      << "},\n";
   out << "  \"wall_seconds\": " << json_number(s.wall_seconds) << ",\n";
   out << "  \"loop_seconds\": " << json_number(s.loop_seconds) << ",\n";
   out << "  \"cpu_seconds\": " << json_number(s.cpu_seconds) << ",\n";

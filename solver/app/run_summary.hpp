@@ -22,6 +22,8 @@ struct RunSummary {
   double dt_mean = 0.0;
   double dt_max = 0.0;
   std::uint64_t steps_at_dt_min = 0;
+  std::uint64_t dem_substeps_total = 0;  // DEM sub-steps of all steps (0: no moving bodies)
+  std::uint64_t dem_substeps_max = 0;    // the most in one step
   double wall_seconds = 0.0;
   double loop_seconds = 0.0;
   double cpu_seconds = 0.0;  // user + system time of the process (all threads)

@@ -71,6 +71,8 @@ struct RunCounters {
   double dt_max = 0.0;
   std::uint64_t steps_at_dt_min = 0;
   std::uint64_t consecutive_dt_min = 0;
+  std::uint64_t dem_substeps_total = 0;  // DEM sub-steps over all steps (0 without moving bodies)
+  std::uint64_t dem_substeps_max = 0;    // the most in one step
 };
 
 void put_counters(io::Frame& frame, const RunCounters& c) {
@@ -90,6 +92,8 @@ void put_counters(io::Frame& frame, const RunCounters& c) {
   frame.metadata["dt_max"] = exact(c.dt_max);
   frame.metadata["steps_at_dt_min"] = std::to_string(c.steps_at_dt_min);
   frame.metadata["consecutive_dt_min"] = std::to_string(c.consecutive_dt_min);
+  frame.metadata["dem_substeps_total"] = std::to_string(c.dem_substeps_total);
+  frame.metadata["dem_substeps_max"] = std::to_string(c.dem_substeps_max);
 }
 
 RunCounters get_counters(const io::Frame& frame) {
@@ -107,6 +111,8 @@ RunCounters get_counters(const io::Frame& frame) {
   c.dt_max = number("dt_max");
   c.steps_at_dt_min = static_cast<std::uint64_t>(number("steps_at_dt_min"));
   c.consecutive_dt_min = static_cast<std::uint64_t>(number("consecutive_dt_min"));
+  c.dem_substeps_total = static_cast<std::uint64_t>(number("dem_substeps_total"));
+  c.dem_substeps_max = static_cast<std::uint64_t>(number("dem_substeps_max"));
   return c;
 }
 
@@ -443,6 +449,9 @@ RunResult run_simulation(const RunOptions& options, std::ostream& main_log) {
     counters.dt_max = std::max(counters.dt_max, report.time_step);
     counters.consecutive_dt_min = report.time_step_clamped ? counters.consecutive_dt_min + 1 : 0;
     if (report.time_step_clamped) ++counters.steps_at_dt_min;
+    const auto substeps = static_cast<std::uint64_t>(std::max(report.dem_substeps, 0));
+    counters.dem_substeps_total += substeps;
+    counters.dem_substeps_max = std::max(counters.dem_substeps_max, substeps);
     counters.lost_total += report.lost.size();
     if (writer) lost_log.add(report.lost);
 
@@ -517,7 +526,10 @@ RunResult run_simulation(const RunOptions& options, std::ostream& main_log) {
           << counters.step << "  dt " << std::setprecision(3) << report.time_step << " s  "
           << std::setprecision(4) << rate << " steps/s  " << particle_steps / elapsed
           << " particle-steps/s  elapsed " << format_duration(elapsed) << "  ETA "
-          << format_duration(eta) << std::endl;
+          << format_duration(eta);
+      // The DEM sub-steps of this step: what a debris scene's step costs beyond the fluid.
+      if (report.dem_substeps > 0) log << "  DEM sub-steps " << report.dem_substeps;
+      log << std::endl;
     }
   }
   const double loop_seconds = std::chrono::duration<double>(Clock::now() - loop_start).count();
@@ -542,6 +554,8 @@ RunResult run_simulation(const RunOptions& options, std::ostream& main_log) {
   summary.dt_max = counters.dt_max;
   summary.dt_mean = counters.step > 0 ? counters.dt_sum / static_cast<double>(counters.step) : 0.0;
   summary.steps_at_dt_min = counters.steps_at_dt_min;
+  summary.dem_substeps_total = counters.dem_substeps_total;
+  summary.dem_substeps_max = counters.dem_substeps_max;
   summary.loop_seconds = loop_seconds;
   summary.cpu_seconds = loop_cpu_seconds;
   summary.particle_steps_per_second = loop_seconds > 0 ? particle_steps / loop_seconds : 0.0;

@@ -4,11 +4,18 @@
 // oblique impact with friction (normal and tangential springs, sliding, spin) comes out the same
 // whether the fluid step holds 1, ~10 or ~40 contact steps. Also: a cube landing flat, with 25
 // particle pairs touching at once, still gives the requested restitution (the mass per contact).
+// And run.json counts the sub-steps (what a debris scene's step costs beyond the fluid), across a
+// restart too.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
 
 #include "dem_scene.hpp"
+#include "solver/app/simulation_run.hpp"
 
 using namespace scree;
 using namespace scree::testing;
@@ -108,4 +115,103 @@ TEST_CASE("a cube landing flat on 25 particle pairs rebounds with the requested 
     CHECK(most_pairs == Approx(25.0f));
     CHECK(restitution == Approx(material.restitution).epsilon(0.03));
   }
+}
+
+namespace {
+
+struct SubstepCount {
+  std::uint64_t steps = 0, total = 0, maximum = 0;
+};
+
+// run_simulation on a case folder to `time_max` (continuing the folder's run when `restart`),
+// then the step and sub-step counts of its run.json.
+SubstepCount run_case(const std::string& case_directory, const std::string& output, double time_max,
+                      bool restart) {
+  RunOptions options;
+  options.case_directory = case_directory;
+  options.output_directory = output;
+  options.threads = 1;
+  options.time_max = time_max;
+  options.restart = restart;
+  options.quiet = true;
+  std::ostringstream log;
+  const RunResult result = run_simulation(options, log);
+  INFO(log.str());
+  REQUIRE(result.exit_code == 0);
+  std::ifstream file(output + "/run.json");
+  std::stringstream text;
+  text << file.rdbuf();
+  const std::string json = text.str();
+  std::smatch match;
+  REQUIRE(std::regex_search(json, match, std::regex(R"("steps": ([0-9]+))")));
+  SubstepCount count;
+  count.steps = std::stoull(match[1]);
+  REQUIRE(std::regex_search(
+      json, match,
+      std::regex(
+          R"("dem_substeps": \{"total": ([0-9]+), "mean": ([0-9.e+-]+), "max": ([0-9]+)\})")));
+  count.total = std::stoull(match[1]);
+  count.maximum = std::stoull(match[3]);
+  CHECK(std::stod(match[2]) ==
+        Approx(static_cast<double>(count.total) / static_cast<double>(count.steps)));
+  return count;
+}
+
+}  // namespace
+
+TEST_CASE("run.json counts the DEM sub-steps and keeps the count across a restart",
+          "[bodies][dem]") {
+  namespace fs = std::filesystem;
+  // A steel sphere (R = 5 dp) dropped 1 dp above a steel wall at a low sound speed: a long fluid
+  // step, so the contacts are sub-stepped.
+  const double radius = 5 * kDp;
+  DemSceneBuilder scene(kDp, {-0.03, -0.03, -0.01}, {0.03, 0.03, 0.05});
+  scene.set_gravity({0.0, 0.0, -9.81});
+  scene.parameters().rigid_substeps_max = 200;
+  scene.parameters().speed_of_sound = 10.0;
+  scene.parameters().eos_b = 10.0 * 10.0 * 1000.0 / 7.0;
+  scene.parameters().time_out = 0.01;
+  const io::MaterialRecord steel = seed_material("steel", 0.3);
+  scene.materials().materials = {steel};
+  scene.materials().wall_material = "steel";
+  scene.add_wall({{-0.02, -0.02, -kDp}, {0.02, 0.02, 0.0}});
+  const Vector3d centre{0.0, 0.0, radius + 2 * kDp};
+  scene.add_body(
+      {centre - Vector3d{radius, radius, radius}, centre + Vector3d{radius, radius, radius}},
+      "steel", steel.density, [&](const Vector3d& p) { return norm(p - centre) <= radius + 1e-9; });
+  const io::CaseData data = scene.build();
+  const fs::path folder = fs::temp_directory_path() / "scree_substep_count_test";
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  io::write_case_directory((folder / "case").string(), data);
+
+  const SubstepCount whole =
+      run_case((folder / "case").string(), (folder / "whole").string(), 0.03, false);
+  // The same steps one at a time, on the case as read back: the sum and the largest of
+  // StepReport::dem_substeps.
+  SceneRun run(io::read_case_directory((folder / "case").string()));
+  SubstepCount stepped;
+  while (stepped.steps < whole.steps) {
+    const StepReport report = run.step();
+    ++stepped.steps;
+    stepped.total += static_cast<std::uint64_t>(report.dem_substeps);
+    stepped.maximum = std::max(stepped.maximum, static_cast<std::uint64_t>(report.dem_substeps));
+  }
+  std::printf("%llu steps, %llu DEM sub-steps (at most %llu in one step)\n",
+              static_cast<unsigned long long>(whole.steps),
+              static_cast<unsigned long long>(whole.total),
+              static_cast<unsigned long long>(whole.maximum));
+  CHECK(whole.total == stepped.total);
+  CHECK(whole.maximum == stepped.maximum);
+  CHECK(whole.maximum > 1);  // the contact was sub-stepped
+  CHECK(whole.total > whole.steps);
+
+  // Stopped at 0.015 s and continued to 0.03 s: the counts of the uninterrupted run.
+  run_case((folder / "case").string(), (folder / "split").string(), 0.015, false);
+  const SubstepCount split =
+      run_case((folder / "case").string(), (folder / "split").string(), 0.03, true);
+  CHECK(split.steps == whole.steps);
+  CHECK(split.total == whole.total);
+  CHECK(split.maximum == whole.maximum);
+  fs::remove_all(folder);
 }
