@@ -233,6 +233,22 @@ def self_convergence(spec, records):
     finest["error"]["value"] = None  # the reference itself: no error to chart
 
 
+def stored_resolutions(options, spec, records):
+    """The records of this case's other resolutions already in the results folder (from a run of
+    other --resolutions, e.g. an earlier call on a GPU machine, copied into --results): the
+    self-convergence error of each needs the finest run, whichever run made it."""
+    have = {record["resolution"] for record in records}
+    stored = []
+    pattern = os.path.join(options.results, f"{spec['name']}__*__{options.backend}.json")
+    for path in sorted(glob.glob(pattern)):
+        with open(path) as record_file:
+            record = json.load(record_file)
+        if (record.get("case") == spec["name"] and not record.get("variant_key")
+                and record.get("backend") == options.backend and record.get("resolution") not in have):
+            stored.append(record)
+    return stored
+
+
 def compare_with(spec, record, base):
     """A variant without measured data: its trajectory against the base model's at the same
     resolution (what modelling it otherwise changed)."""
@@ -314,7 +330,10 @@ def main():
     parser.add_argument("--prepare-cases", default="",
                         help="only build the case folders of the selected cases into this folder (to carry "
                              "to a machine whose scree-gencase lacks the mesh libraries), then stop")
-    parser.add_argument("--resolutions", default="", help="comma-separated resolution labels (default: all)")
+    parser.add_argument("--resolutions", default="",
+                        help="comma-separated resolution labels (default: all); a self-convergence case "
+                             "also reads its other resolutions' records from --results, so it can be run "
+                             "in parts")
     parser.add_argument("--remeasure", action="store_true",
                         help="measure the runs already in WORK (made with --keep-frames) again, without running them")
     parser.add_argument("--variants-only", action="store_true", help="run only the model variants")
@@ -366,6 +385,8 @@ def main():
                     write_record(options, record)
                     print_record(record)
             if spec.get("error_mode") == "self_convergence":
+                records += stored_resolutions(options, spec, records)
+                records.sort(key=lambda record: record["resolution_index"])
                 self_convergence(spec, records)
                 for record in records:
                     write_record(options, record)
