@@ -17,7 +17,10 @@
 #   benchmark, default "0.006 0.004" / "150 100"; " " skips it); SCREE_SUITE_BODIES (0 skips the
 #   bodies benchmark); SCREE_SUITE_PROFILE (1: Nsight Compute on the interaction passes,
 #   bench/gpu/profile.sh, after the benchmarks); SCREE_SUITE_CASES (validate.py --cases, default the 2D cases, cubes and
-#   debris flow); SCREE_SUITE_VALIDATION_SECONDS (default 240; 0 skips the validation).
+#   debris flow); SCREE_SUITE_VALIDATION_SECONDS (default 240; 0 skips the validation);
+#   SCREE_SUITE_RESOLUTIONS (validate.py --resolutions, e.g. "dp 0.005": a case in parts) and
+#   SCREE_SUITE_RECORDS (a folder of earlier records, e.g. validation/records/gpu/results, copied
+#   into the results first: a self-convergence case measures against the finest of them all).
 set -uo pipefail
 cd "$(dirname "$0")/../.." || exit 1
 build=${1:-build-gpu}
@@ -122,16 +125,32 @@ fi
 stamp "validation"
 [ -f "$build/prebuilt.tar.xz" ] &&
   python3 -c "import sys, tarfile; tarfile.open(sys.argv[1]).extractall('/tmp')" "$build/prebuilt.tar.xz"
+# The last lines of each run's solver log (its progress: steps/s, DEM sub-steps), kept beside
+# the records.
+keep_logs() {
+  local log
+  mkdir -p "$out/validation/logs"
+  for log in /tmp/scree-suite-validation/runs/*/solver.log; do
+    [ -e "$log" ] && tail -40 "$log" > "$out/validation/logs/$(basename "$(dirname "$log")").txt"
+  done
+  return 0
+}
 # The records so far are packed every minute, in case the call itself is cut short.
 (while [ ! -e "$out/.validation-done" ]; do
   for _ in $(seq 12); do [ -e "$out/.validation-done" ] && break; sleep 5; done
+  keep_logs
   pack
 done) &
 packer=$!
+mkdir -p "$out/validation/results"
+[ -n "${SCREE_SUITE_RECORDS:-}" ] && cp "$SCREE_SUITE_RECORDS"/*.json "$out/validation/results/"
+resolutions=()
+[ -n "${SCREE_SUITE_RESOLUTIONS:-}" ] && resolutions=(--resolutions "$SCREE_SUITE_RESOLUTIONS")
 timeout "${SCREE_SUITE_VALIDATION_SECONDS:-240}" python3 validation/validate.py --gpu --build "$build" \
   --work /tmp/scree-suite-validation --results "$out/validation/results" --shared "$build/shared" \
   --prebuilt /tmp/prebuilt --no-dem \
   --cases "${SCREE_SUITE_CASES:-dambreak2d,hydrostatic2d,taylor_green,rotating_patch,cubes_dambreak,debrisflow}" \
+  "${resolutions[@]}" \
   > "$logs/validation.txt" 2>&1
 stamp "validation done (exit $?)"
 touch "$out/.validation-done" && wait "$packer"
