@@ -381,8 +381,10 @@ def main():
             for index, resolution in ([] if options.variants_only else chosen):
                 record = run_resolution(spec, resolution, index, options, tools, context)
                 records.append(record)
+                # Written at once, so that a run cut short keeps what it made; a self-convergence
+                # record is written again below, with its error against the finest run.
+                write_record(options, record)
                 if spec.get("error_mode") != "self_convergence":
-                    write_record(options, record)
                     print_record(record)
             if spec.get("error_mode") == "self_convergence":
                 records += stored_resolutions(options, spec, records)
