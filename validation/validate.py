@@ -397,10 +397,11 @@ def main():
             if options.quick or options.no_variants:
                 continue
             for variant in spec.get("variants", []):  # the same scene modelled otherwise
-                log(f"{spec['name']}: variant {variant['label']}")
-                for index, resolution in enumerate(resolutions):
-                    if resolution["label"] not in variant["resolutions"]:
-                        continue
+                # at the resolutions both the variant and --resolutions name
+                at = [(i, r) for i, r in chosen if r["label"] in variant["resolutions"]]
+                if at:
+                    log(f"{spec['name']}: variant {variant['label']}")
+                for index, resolution in at:
                     record = run_resolution(spec, resolution, index, options, tools, context, variant)
                     if spec.get("error_mode") == "self_convergence":
                         finest = next((r for r in records if r["resolution"] == resolution["label"]), None)
