@@ -20,7 +20,8 @@
 #   debris flow); SCREE_SUITE_VALIDATION_SECONDS (default 240; 0 skips the validation);
 #   SCREE_SUITE_RESOLUTIONS (validate.py --resolutions, e.g. "dp 0.005": a case in parts) and
 #   SCREE_SUITE_RECORDS (a folder of earlier records, e.g. validation/records/gpu/results, copied
-#   into the results first: a self-convergence case measures against the finest of them all).
+#   into the results first: a self-convergence case measures against the finest of them all);
+#   SCREE_SUITE_VARIANTS ("none": --no-variants, "only": --variants-only; default both).
 set -uo pipefail
 cd "$(dirname "$0")/../.." || exit 1
 build=${1:-build-gpu}
@@ -146,6 +147,10 @@ mkdir -p "$out/validation/results"
 [ -n "${SCREE_SUITE_RECORDS:-}" ] && cp "$SCREE_SUITE_RECORDS"/*.json "$out/validation/results/"
 resolutions=()
 [ -n "${SCREE_SUITE_RESOLUTIONS:-}" ] && resolutions=(--resolutions "$SCREE_SUITE_RESOLUTIONS")
+case "${SCREE_SUITE_VARIANTS:-}" in
+  none) resolutions+=(--no-variants) ;;
+  only) resolutions+=(--variants-only) ;;
+esac
 timeout "${SCREE_SUITE_VALIDATION_SECONDS:-240}" python3 validation/validate.py --gpu --build "$build" \
   --work /tmp/scree-suite-validation --results "$out/validation/results" --shared "$build/shared" \
   --prebuilt /tmp/prebuilt --no-dem \
