@@ -145,17 +145,17 @@ done) &
 packer=$!
 mkdir -p "$out/validation/results"
 [ -n "${SCREE_SUITE_RECORDS:-}" ] && cp "$SCREE_SUITE_RECORDS"/*.json "$out/validation/results/"
-resolutions=()
-[ -n "${SCREE_SUITE_RESOLUTIONS:-}" ] && resolutions=(--resolutions "$SCREE_SUITE_RESOLUTIONS")
+validate_options=()  # --resolutions, variants
+[ -n "${SCREE_SUITE_RESOLUTIONS:-}" ] && validate_options=(--resolutions "$SCREE_SUITE_RESOLUTIONS")
 case "${SCREE_SUITE_VARIANTS:-}" in
-  none) resolutions+=(--no-variants) ;;
-  only) resolutions+=(--variants-only) ;;
+  none) validate_options+=(--no-variants) ;;
+  only) validate_options+=(--variants-only) ;;
 esac
 timeout "${SCREE_SUITE_VALIDATION_SECONDS:-240}" python3 validation/validate.py --gpu --build "$build" \
   --work /tmp/scree-suite-validation --results "$out/validation/results" --shared "$build/shared" \
   --prebuilt /tmp/prebuilt --no-dem \
   --cases "${SCREE_SUITE_CASES:-dambreak2d,hydrostatic2d,taylor_green,rotating_patch,cubes_dambreak,debrisflow}" \
-  "${resolutions[@]}" \
+  "${validate_options[@]}" \
   > "$logs/validation.txt" 2>&1
 stamp "validation done (exit $?)"
 touch "$out/.validation-done" && wait "$packer"
