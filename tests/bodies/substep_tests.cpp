@@ -10,12 +10,12 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <regex>
 #include <sstream>
 
 #include "dem_scene.hpp"
 #include "solver/app/simulation_run.hpp"
+#include "solver/io/atomic_file.hpp"
 
 using namespace scree;
 using namespace scree::testing;
@@ -138,10 +138,7 @@ SubstepCount run_case(const std::string& case_directory, const std::string& outp
   const RunResult result = run_simulation(options, log);
   INFO(log.str());
   REQUIRE(result.exit_code == 0);
-  std::ifstream file(output + "/run.json");
-  std::stringstream text;
-  text << file.rdbuf();
-  const std::string json = text.str();
+  const std::string json = io::read_whole_file(output + "/run.json");
   std::smatch match;
   REQUIRE(std::regex_search(json, match, std::regex(R"("steps": ([0-9]+))")));
   SubstepCount count;
