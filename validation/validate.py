@@ -239,8 +239,7 @@ def stored_resolutions(options, spec, records):
     self-convergence error of each needs the finest run, whichever run made it."""
     have = {record["resolution"] for record in records}
     stored = []
-    pattern = os.path.join(options.results, f"{spec['name']}__*__{options.backend}.json")
-    for path in sorted(glob.glob(pattern)):
+    for path in sorted(glob.glob(os.path.join(options.results, "*.json"))):
         with open(path) as record_file:
             record = json.load(record_file)
         if (record.get("case") == spec["name"] and not record.get("variant_key")

@@ -18,9 +18,7 @@ endif()
 if(Python3_Interpreter_FOUND)
   add_test(NAME report_tests COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/report_tests.py)
   set_tests_properties(report_tests PROPERTIES LABELS unit SKIP_RETURN_CODE 77 TIMEOUT 120)
-endif()
-# validate.py's self-convergence error when a case runs in parts (--resolutions).
-if(Python3_Interpreter_FOUND)
+  # validate.py's self-convergence error when a case runs in parts (--resolutions).
   add_test(NAME self_convergence_tests
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/self_convergence_tests.py)
   set_tests_properties(self_convergence_tests PROPERTIES LABELS unit TIMEOUT 60)
