@@ -45,6 +45,7 @@
 #include "solver/backend/cuda/rank_staging.cuh"
 #include "solver/backend/cuda/step_checks.cuh"
 #include "solver/backend/cuda/step_kernels.cuh"
+#include "solver/backend/cuda/substep_graph.cuh"
 #include "solver/backend/rank_exchange.hpp"
 #include "solver/backend/time_step_choice.hpp"
 #include "solver/integrators/time_step.hpp"
@@ -474,6 +475,22 @@ class CudaBackend final : public Backend {
             id_.data(),       halo_or_null()};
   }
 
+  // The view of an interaction pass: with the pass's P / rho^2 per particle, computed now into
+  // the fourth sort array (free from the reorder to the next exchange; corrector_overlapped's
+  // staging uses the other three).
+  cuda::DeviceParticleView fluid_view(const DeviceBuffer<Vector3d>& positions,
+                                      const DeviceBuffer<float4>& velocity_density) {
+    cuda::DeviceParticleView particles = view(positions, velocity_density);
+    float* pressure_terms = reinterpret_cast<float*>(scratch_[3].data());
+    if (count_ > 0) {
+      cuda::pressure_terms_kernel<<<cuda::block_count(count_), cuda::kBlockSize>>>(
+          velocity_density.data(), count_, settings_.model.equation_of_state, pressure_terms);
+      SCREE_CUDA_CHECK_LAUNCH("pressure_terms_kernel");
+    }
+    particles.pressure_terms = pressure_terms;
+    return particles;
+  }
+
   // The step with the case's kernel; kTensile: Monaghan's artificial stress in every pass
   // (TensileCorrection > 0, tensile_correction.hpp).
   template <bool kTensile>
@@ -522,12 +539,12 @@ class CudaBackend final : public Backend {
     // Verlet and shifting, the shift velocities into the second position buffer.
     if (shifting && verlet()) {
       cuda::rates_kernel<Kernel, true, kTensile><<<blocks, cuda::kBlockSize>>>(
-          view(position_, velocity_density_), walker, model, kernel, count_,
+          fluid_view(position_, velocity_density_), walker, model, kernel, count_,
           other_velocity_density_.data(), counters_.data(), other_position_.data());
     } else {
-      cuda::rates_kernel<Kernel, false, kTensile>
-          <<<blocks, cuda::kBlockSize>>>(view(position_, velocity_density_), walker, model, kernel,
-                                         count_, other_velocity_density_.data(), counters_.data());
+      cuda::rates_kernel<Kernel, false, kTensile><<<blocks, cuda::kBlockSize>>>(
+          fluid_view(position_, velocity_density_), walker, model, kernel, count_,
+          other_velocity_density_.data(), counters_.data());
     }
     SCREE_CUDA_CHECK_LAUNCH("rates_kernel");
     cuda::StepCounters maxima{};
@@ -574,12 +591,12 @@ class CudaBackend final : public Backend {
     const unsigned int blocks = cuda::block_count(count_);
     if (model.shifting.mode != ShiftingMode::none) {
       cuda::corrector_kernel<Kernel, false, true, kTensile><<<blocks, cuda::kBlockSize>>>(
-          view(other_position_, other_velocity_density_), walker, model, kernel, count_, dt,
+          fluid_view(other_position_, other_velocity_density_), walker, model, kernel, count_, dt,
           limits_, position_.data(), velocity_density_.data(), flags_.data(), counters_.data(), {},
           pass);
     } else {
       cuda::corrector_kernel<Kernel, false, false, kTensile><<<blocks, cuda::kBlockSize>>>(
-          view(other_position_, other_velocity_density_), walker, model, kernel, count_, dt,
+          fluid_view(other_position_, other_velocity_density_), walker, model, kernel, count_, dt,
           limits_, position_.data(), velocity_density_.data(), flags_.data(), counters_.data(), {},
           pass);
     }
@@ -676,9 +693,9 @@ class CudaBackend final : public Backend {
     const float body_particle_mass = model.boundary_particle_mass;
     const Vector3d gravity = to_double(model.gravity);
     if (particles) {
-      cuda::rates_kernel<Kernel, false, kTensile>
-          <<<blocks, cuda::kBlockSize>>>(view(position_, velocity_density_), walker, model, kernel,
-                                         count_, other_velocity_density_.data(), counters_.data());
+      cuda::rates_kernel<Kernel, false, kTensile><<<blocks, cuda::kBlockSize>>>(
+          fluid_view(position_, velocity_density_), walker, model, kernel, count_,
+          other_velocity_density_.data(), counters_.data());
       SCREE_CUDA_CHECK_LAUNCH("rates_kernel");
     }
     bodies_.start_pass(view(position_, velocity_density_), walker, other_velocity_density_.data(),
@@ -713,13 +730,13 @@ class CudaBackend final : public Backend {
     timer_.mark("predictor");
     if (particles && model.shifting.mode != ShiftingMode::none) {
       cuda::corrector_kernel<Kernel, true, true, kTensile><<<blocks, cuda::kBlockSize>>>(
-          view(other_position_, other_velocity_density_), walker, model, kernel, count_, dt,
+          fluid_view(other_position_, other_velocity_density_), walker, model, kernel, count_, dt,
           limits_, position_.data(), velocity_density_.data(), flags_.data(), counters_.data(),
           bodies_.coupling(body_particle_mass));
       SCREE_CUDA_CHECK_LAUNCH("corrector_kernel");
     } else if (particles) {
       cuda::corrector_kernel<Kernel, true, false, kTensile><<<blocks, cuda::kBlockSize>>>(
-          view(other_position_, other_velocity_density_), walker, model, kernel, count_, dt,
+          fluid_view(other_position_, other_velocity_density_), walker, model, kernel, count_, dt,
           limits_, position_.data(), velocity_density_.data(), flags_.data(), counters_.data(),
           bodies_.coupling(body_particle_mass));
       SCREE_CUDA_CHECK_LAUNCH("corrector_kernel");
@@ -742,7 +759,7 @@ class CudaBackend final : public Backend {
       // The DEM sub-steps, on the end-state buffers (the DEM sees only walls and bodies).
       const double substep = dt / substeps;
       bodies_.copy_states(Pose::start, Pose::substep);
-      for (int k = 0; k < substeps; ++k) {
+      const auto dem_substep = [&](bool last) {
         bodies_.half_state(Pose::substep, Pose::half, gravity, substep);
         bodies_.place(Pose::half, kind_.data(), limits_, false, position_.data(),
                       velocity_density_.data(), flags_.data(), counters_.data());
@@ -751,9 +768,29 @@ class CudaBackend final : public Backend {
                              counters_.data());
         bodies_.commit_history();
         bodies_.sum_loads(Pose::half, false, true);
-        bodies_.full_step(Pose::substep, Pose::half, k + 1 == substeps ? Pose::end : Pose::substep,
-                          gravity, substep, k + 1 == substeps, limits_);
+        bodies_.full_step(Pose::substep, Pose::half, last ? Pose::end : Pose::substep, gravity,
+                          substep, last, limits_);
+      };
+      // One rank: all but the last one or two as a graph of two sub-steps (the springs' history
+      // buffers swap at each, so two make a period and leave them as they were), replayed.
+      // Several ranks sum the loads through the host inside each sub-step: launched one by one.
+      const int pairs = exchange_ ? 0 : (substeps - 1) / 2;
+      if (pairs > 0) {
+        substep_graph_.record_and_replay(
+            [&](cudaStream_t stream) {
+              bodies_.launch_on(stream);
+              try {
+                dem_substep(false);
+                dem_substep(false);
+              } catch (...) {
+                bodies_.launch_on(nullptr);
+                throw;
+              }
+              bodies_.launch_on(nullptr);
+            },
+            pairs);
       }
+      for (int k = 2 * pairs; k < substeps; ++k) dem_substep(k + 1 == substeps);
     }
     bodies_.place(Pose::end, kind_.data(), limits_, true, position_.data(),
                   velocity_density_.data(), flags_.data(), counters_.data());
@@ -792,6 +829,7 @@ class CudaBackend final : public Backend {
   DeviceBuffer<std::uint32_t> cell_begin_;
   DeviceBuffer<std::uint8_t> sort_scratch_;
   DeviceBuffer<cuda::StepCounters> counters_;
+  cuda::SubstepGraph substep_graph_;  // the DEM sub-steps of one rank (advance_with_bodies)
   DeviceBuffer<std::uint32_t> listed_count_;
   cuda::PhaseTimer timer_;
   cuda::CudaRigidBodies bodies_;

@@ -150,6 +150,10 @@ class CudaRigidBodies {
   bool moving() const { return moving_; }
   bool contacts() const { return moving_ && system_.algorithm == bodies::RigidAlgorithm::dem; }
   int substeps_max() const { return system_.substeps_max; }
+  // The stream of the sub-step launches (count_pass, launch_member_pass, sum_loads, half_state,
+  // full_step, place): the legacy default stream (null), or the capture stream of the DEM
+  // sub-step graph (substep_graph.cuh) while it records them.
+  void launch_on(cudaStream_t stream) { stream_ = stream; }
   std::size_t allocated_bytes() const { return bytes_; }
   std::uint32_t member_count() const { return static_cast<std::uint32_t>(system_.member_count()); }
   std::uint32_t body_count() const { return static_cast<std::uint32_t>(system_.body_count()); }
@@ -204,15 +208,16 @@ class CudaRigidBodies {
   // weights of every member at `view`, then per body, and the masses per contact from them.
   void count_pass(const DeviceParticleView& view, const CellNeighbourWalker& walker) {
     if (member_count() == 0) return;
-    contact_count_kernel<<<block_count(member_count()), kBlockSize>>>(
+    contact_count_kernel<<<block_count(member_count()), kBlockSize, 0, stream_>>>(
         view, walker, dem_model(), member_arrays(), candidate_arrays());
     SCREE_CUDA_CHECK_LAUNCH("contact_count_kernel");
     const unsigned int blocks = (body_count() + kBodiesPerBlock - 1) / kBodiesPerBlock;
-    body_masses_kernel<<<blocks, kBlockSize>>>(member_arrays(), body_arrays(), sums_.data());
+    body_masses_kernel<<<blocks, kBlockSize, 0, stream_>>>(member_arrays(), body_arrays(),
+                                                           sums_.data());
     SCREE_CUDA_CHECK_LAUNCH("body_masses_kernel");
     combine_over_ranks(kMassSums);
-    body_masses_finish_kernel<<<block_count(body_count()), kBlockSize>>>(sums_.data(),
-                                                                         body_arrays());
+    body_masses_finish_kernel<<<block_count(body_count()), kBlockSize, 0, stream_>>>(sums_.data(),
+                                                                                     body_arrays());
     SCREE_CUDA_CHECK_LAUNCH("body_masses_finish_kernel");
   }
 
@@ -272,24 +277,24 @@ class CudaRigidBodies {
   void sum_loads(Pose pose, bool with_fluid, bool with_contacts) {
     if (!with_fluid && !with_contacts) return;
     const unsigned int blocks = (body_count() + kBodiesPerBlock - 1) / kBodiesPerBlock;
-    body_loads_kernel<<<blocks, kBlockSize>>>(states(pose), member_arrays(), body_arrays(),
-                                              with_fluid, with_contacts, sums_.data());
+    body_loads_kernel<<<blocks, kBlockSize, 0, stream_>>>(
+        states(pose), member_arrays(), body_arrays(), with_fluid, with_contacts, sums_.data());
     SCREE_CUDA_CHECK_LAUNCH("body_loads_kernel");
     combine_over_ranks(kLoadSums);
-    body_loads_finish_kernel<<<block_count(body_count()), kBlockSize>>>(sums_.data(), body_arrays(),
-                                                                        with_fluid, with_contacts);
+    body_loads_finish_kernel<<<block_count(body_count()), kBlockSize, 0, stream_>>>(
+        sums_.data(), body_arrays(), with_fluid, with_contacts);
     SCREE_CUDA_CHECK_LAUNCH("body_loads_finish_kernel");
   }
 
   void half_state(Pose from, Pose to, const Vector3d& gravity, double dt) {
-    body_half_kernel<<<block_count(body_count()), kBlockSize>>>(states(from), body_arrays(),
-                                                                gravity, dt, states(to));
+    body_half_kernel<<<block_count(body_count()), kBlockSize, 0, stream_>>>(
+        states(from), body_arrays(), gravity, dt, states(to));
     SCREE_CUDA_CHECK_LAUNCH("body_half_kernel");
   }
 
   void full_step(Pose from, Pose half, Pose to, const Vector3d& gravity, double dt, bool wrap,
                  const ParticleLimits& limits) {
-    body_full_kernel<<<block_count(body_count()), kBlockSize>>>(
+    body_full_kernel<<<block_count(body_count()), kBlockSize, 0, stream_>>>(
         states(from), states(half), body_arrays(), gravity, dt, wrap, limits, states(to));
     SCREE_CUDA_CHECK_LAUNCH("body_full_kernel");
   }
@@ -298,7 +303,7 @@ class CudaRigidBodies {
              Vector3d* positions, float4* velocity_density, std::uint8_t* flags,
              StepCounters* counters) {
     if (member_count() == 0) return;
-    place_members_kernel<<<block_count(member_count()), kBlockSize>>>(
+    place_members_kernel<<<block_count(member_count()), kBlockSize, 0, stream_>>>(
         states(pose), member_arrays(), candidate_arrays(), system_.dem_model().contact_distance,
         kinds, limits, check, positions, velocity_density, flags, counters);
     SCREE_CUDA_CHECK_LAUNCH("place_members_kernel");
@@ -421,7 +426,7 @@ class CudaRigidBodies {
                           const float4* rates, float body_particle_mass, bool contacts,
                           float spring_dt, float commit_dt, StepCounters* counters) {
     if (member_count() == 0) return;
-    member_pass_kernel<<<block_count(member_count()), kBlockSize>>>(
+    member_pass_kernel<<<block_count(member_count()), kBlockSize, 0, stream_>>>(
         view, walker, dem_model(), member_arrays(), candidate_arrays(), rates, body_particle_mass,
         contacts, history_in_.data(), history_out_.data(), spring_dt, commit_dt, counters);
     SCREE_CUDA_CHECK_LAUNCH("member_pass_kernel");
@@ -539,6 +544,7 @@ class CudaRigidBodies {
   DeviceBuffer<std::uint8_t> candidate_images_, candidate_scan_scratch_;
   DeviceBuffer<Vector3d> candidate_built_at_;
   DeviceBuffer<RigidBodyState> start_, half_, end_, substep_;
+  cudaStream_t stream_ = nullptr;
   DeviceBuffer<RigidBodyInertia> inertia_;
   DeviceBuffer<BodyLoad> fluid_load_, contact_load_;
   DeviceBuffer<ContactPairParameters> pairs_;

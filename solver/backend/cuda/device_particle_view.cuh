@@ -2,9 +2,10 @@
 //
 // DeviceParticleView is the `View` of compute_fluid_rates (solver/physics/sph/fluid_rates.hpp):
 // positions in double (as on the CPU, so both backends test the same distances), velocity and
-// density packed in one float4 (one 16-byte load per neighbour), and P/rho^2 computed from the
-// density with the very equation of state the CPU backend evaluates into its pressure-term array
-// (TaitEquationOfState::pressure), which saves 4 bytes per particle and one load per neighbour.
+// density packed in one float4 (one 16-byte load per neighbour), and P/rho^2 read from
+// `pressure_terms`, which pressure_terms_kernel fills before each pass with the very equation of
+// state the CPU backend evaluates into its pressure-term array (TaitEquationOfState::pressure),
+// into a sort array that is free during the passes (no bytes per particle added).
 // It is also the `View` of compute_dem_contacts (solver/physics/dem/dem_contacts.hpp), which keys
 // the contact springs by the partner's id.
 #pragma once
@@ -35,6 +36,8 @@ struct DeviceParticleView {
   // than an interaction radius and two motion allowances from the rank's part, whose start pass
   // no owned particle needs (docs/distributed.md, "Halo").
   const std::uint8_t* __restrict__ halo = nullptr;
+  // P / rho^2 per particle (pressure_terms_kernel) in the views of the interaction passes.
+  const float* __restrict__ pressure_terms = nullptr;
 
   __device__ __forceinline__ bool in_halo(std::uint32_t i) const { return halo && halo[i]; }
   __device__ __forceinline__ bool beyond_reach(std::uint32_t i) const {
@@ -47,9 +50,9 @@ struct DeviceParticleView {
   }
   __device__ __forceinline__ float density(std::uint32_t i) const { return velocity_density[i].w; }
   // P / rho^2, computed from the density as the CPU backend computes its array.
+  // Only the interaction passes ask (their views come from CudaBackend::fluid_view).
   __device__ __forceinline__ float pressure_term(std::uint32_t i) const {
-    const float density = velocity_density[i].w;
-    return equation_of_state.pressure(density) / (density * density);
+    return pressure_terms[i];
   }
   __device__ __forceinline__ std::uint32_t kind(std::uint32_t i) const { return kinds[i]; }
   __device__ __forceinline__ std::uint32_t id(std::uint32_t i) const { return ids[i]; }

@@ -123,8 +123,20 @@ __device__ __forceinline__ void reduce_time_step_inputs(float force, float visco
 // shift velocity s_a of each particle (shifting_velocity; zero for solids) to shift_velocities.
 // kTensile: Monaghan's artificial stress in the fluid-fluid pressure terms
 // (tensile_correction.hpp).
+// P / rho^2 of every particle from its density (TaitEquationOfState::pressure, as the CPU
+// backend's pressure-term array), for the interaction pass that follows: one load per neighbour
+// instead of the equation of state and a division per pair.
+__global__ void pressure_terms_kernel(const float4* __restrict__ velocity_density,
+                                      std::uint32_t count, TaitEquationOfState equation_of_state,
+                                      float* __restrict__ pressure_terms) {
+  const std::uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i >= count) return;
+  const float density = velocity_density[i].w;
+  pressure_terms[i] = equation_of_state.pressure(density) / (density * density);
+}
+
 template <class Kernel, bool kShifting = false, bool kTensile = false>
-__global__ void __launch_bounds__(kBlockSize)
+__global__ void __launch_bounds__(kBlockSize, 8)
     rates_kernel(DeviceParticleView particles, CellNeighbourWalker walker, FluidModel model,
                  Kernel kernel, std::uint32_t count, float4* __restrict__ rates,
                  StepCounters* counters, Vector3d* __restrict__ shift_velocities = nullptr) {
@@ -214,7 +226,7 @@ struct PassGroup {
 // step, as OpenmpBackend::step_symplectic). kTensile as in rates_kernel. The halo is skipped: its
 // copies leave at the next exchange, their owners advance them.
 template <class Kernel, bool kBodies = false, bool kShifting = false, bool kTensile = false>
-__global__ void __launch_bounds__(kBlockSize)
+__global__ void __launch_bounds__(kBlockSize, 8)
     corrector_kernel(DeviceParticleView half_particles, CellNeighbourWalker walker,
                      FluidModel model, Kernel kernel, std::uint32_t count, double dt,
                      ParticleLimits limits, Vector3d* __restrict__ positions,
