@@ -15,6 +15,8 @@
 #                       several separated by spaces: each resolution runs with them too, on the
 #                       same case, for a before/after table (one is labelled "baseline", several
 #                       by their file names)
+#   SCREE_BENCH_RANK_TESTS  a Catch2 test spec for gpu_rank_tests (default all), e.g.
+#                       "~*moving bodies*" leaves out its minutes-long case with bodies
 #   SCREE_BENCH_SANITIZE  1 also runs two small parity tests (fluid, bodies) under
 #                       compute-sanitizer memcheck
 set -uo pipefail
@@ -31,6 +33,8 @@ mkdir -p "$work/cases"
 read -r -a dps <<< "${SCREE_BENCH_DPS:-0.01 0.006 0.004}"
 read -r -a steps <<< "${SCREE_BENCH_STEPS:-200 150 100}"
 status=0
+rank_tests=()  # the gpu_rank_tests cases (SCREE_BENCH_RANK_TESTS)
+[ -n "${SCREE_BENCH_RANK_TESTS:-}" ] && rank_tests=("$SCREE_BENCH_RANK_TESTS")
 
 nvidia-smi --query-gpu=name,memory.total,driver_version,clocks.max.sm --format=csv,noheader |
   tee "$out/gpu.txt"
@@ -60,10 +64,10 @@ if [ "${SCREE_BENCH_TESTS:-1}" != 0 ]; then
     echo "== gpu_rank_tests"
     (source bench/gpu/mpi_tools.sh && prepare_mpi_tools "$build" "$work" &&
       SCREE_GPU_CASES="$work/cases" SCREE_GPU_RANK_SOLVER="$MPI_SOLVER" \
-        "$MPI_RANK_TESTS" --durations yes) 2>&1 | tee "$out/gpu_rank_tests.log" || status=1
+        "$MPI_RANK_TESTS" "${rank_tests[@]}" --durations yes) 2>&1 | tee "$out/gpu_rank_tests.log" || status=1
   elif [ -x "$build/tests/gpu/gpu_rank_tests" ]; then
     echo "== gpu_rank_tests"
-    SCREE_GPU_CASES="$work/cases" "$build/tests/gpu/gpu_rank_tests" --durations yes 2>&1 |
+    SCREE_GPU_CASES="$work/cases" "$build/tests/gpu/gpu_rank_tests" "${rank_tests[@]}" --durations yes 2>&1 |
       tee "$out/gpu_rank_tests.log" || status=1
   fi
   if [ "${SCREE_BENCH_VALIDATION:-1}" != 0 ]; then

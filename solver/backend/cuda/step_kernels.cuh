@@ -118,11 +118,6 @@ __device__ __forceinline__ void reduce_time_step_inputs(float force, float visco
   }
 }
 
-// Interaction pass at the start of a step: rates[a] = (dv_a/dt, drho_a/dt), plus the maxima that
-// set dt (CPU: OpenmpBackend::compute_rates). With kShifting (Verlet's pass) it also writes the
-// shift velocity s_a of each particle (shifting_velocity; zero for solids) to shift_velocities.
-// kTensile: Monaghan's artificial stress in the fluid-fluid pressure terms
-// (tensile_correction.hpp).
 // P / rho^2 of every particle from its density (TaitEquationOfState::pressure, as the CPU
 // backend's pressure-term array), for the interaction pass that follows: one load per neighbour
 // instead of the equation of state and a division per pair.
@@ -135,6 +130,13 @@ __global__ void pressure_terms_kernel(const float4* __restrict__ velocity_densit
   pressure_terms[i] = equation_of_state.pressure(density) / (density * density);
 }
 
+// Interaction pass at the start of a step: rates[a] = (dv_a/dt, drho_a/dt), plus the maxima that
+// set dt (CPU: OpenmpBackend::compute_rates). With kShifting (Verlet's pass) it also writes the
+// shift velocity s_a of each particle (shifting_velocity; zero for solids) to shift_velocities.
+// kTensile: Monaghan's artificial stress in the fluid-fluid pressure terms
+// (tensile_correction.hpp).
+// Both interaction passes are held to 64 registers (8 blocks of kBlockSize per SM, no spills at
+// sm_90): 72 unbounded, one block per SM fewer (docs/benchmarks.md, "Stored pressure term").
 template <class Kernel, bool kShifting = false, bool kTensile = false>
 __global__ void __launch_bounds__(kBlockSize, 8)
     rates_kernel(DeviceParticleView particles, CellNeighbourWalker walker, FluidModel model,
