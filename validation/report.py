@@ -127,6 +127,21 @@ def series_chart(case, records, path):
         axes.axhline(0.02, color="red", linestyle="--", linewidth=0.8, label="tolerance")
         axes.set_xlabel("t (s)")
         axes.set_ylabel("interior pressure error / (rho g H)")
+    elif columns[:2] == ["time", "body"] and len(columns) >= 5:
+        # Body trajectories: the bodies' mean centre, which the self-convergence measure follows
+        # (single bodies take chaotic paths), as its displacement from where it started.
+        for record in sorted(chosen, key=lambda r: (r["backend"], r["resolution_index"])):
+            centres = {}
+            for row in record["series"][name]["rows"]:
+                centres.setdefault(row[0], []).append(row[2:5])
+            times = sorted(centres)
+            means = [[sum(c[k] for c in centres[t]) / len(centres[t]) for k in range(3)] for t in times]
+            label = f"{record['backend'].upper()} {record['resolution']}"
+            line, = axes.plot(times, [m[0] - means[0][0] for m in means], "-", label=f"x, {label}")
+            axes.plot(times, [m[2] - means[0][2] for m in means], "--", color=line.get_color(),
+                      label=f"z, {label}")
+        axes.set_xlabel("t (s)")
+        axes.set_ylabel("mean body centre - its start (m)")
     elif len(columns) >= 2:
         for record in sorted(chosen, key=lambda r: (r["backend"], r["resolution_index"])):
             rows = record["series"][name]["rows"]
@@ -238,9 +253,14 @@ def variant_section(records, variants):
            "extra model costs and what it changes in the measured result.", "",
            "| case | model | backend | resolution | particles | steps | wall s | result |",
            "|---|---|---|---|---:|---:|---:|---|"]
+    shown = set()  # the base runs already in the table: one row each, above its variants
     for variant in sorted(variants, key=lambda r: (r["case"], r["backend"], r["resolution_index"])):
         base = next((r for r in records if r["case"] == variant["case"] and r["backend"] == variant["backend"]
                      and r["resolution"] == variant["resolution"]), None)
+        key = (variant["case"], variant["backend"], variant["resolution"])
+        if key in shown:
+            base = None
+        shown.add(key)
         for record, label in ((base, "as shipped"), (variant, variant["variant"])):
             if record is None:
                 continue
