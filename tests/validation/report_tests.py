@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """validation/report.py on made-up result records: the report lands under its own name with a
-table row per metric, and every chart it links exists. Exit 77 (ctest: skipped) without
+table row per metric, a base run is listed once above its variants, body trajectories get a
+chart, and every chart it links exists. Exit 77 (ctest: skipped) without
 matplotlib."""
 import json
 import os
@@ -32,6 +33,17 @@ def record(case, resolution, index, error, passed):
             "metrics": metrics, "error": {"name": "front_error", "value": error}, "pass": passed}
 
 
+def body_record(resolution, index, variant=None):
+    """A run with body trajectories (time, body, x, y, z), as the self-convergence cases write."""
+    result = record("rocks", resolution, index, 0.02 * (index + 1), True)
+    rows = [[0.1 * k, body, 0.5 + 0.01 * k * (body + 1), 0.1, 0.2 - 0.005 * k]
+            for k in range(6) for body in range(2)]
+    result["series"] = {"trajectories": {"columns": ["time", "body", "x", "y", "z"], "rows": rows}}
+    if variant:
+        result["variant"], result["variant_key"] = variant, variant.replace(" ", "_")
+    return result
+
+
 def main():
     failures = []
     with tempfile.TemporaryDirectory() as work:
@@ -40,6 +52,12 @@ def main():
         for index, (label, error) in enumerate([("a/20", 0.05), ("a/40", 0.03), ("a/60", 0.09)]):
             with open(os.path.join(results, f"sample__{index}__cpu.json"), "w") as out:
                 json.dump(record("sample", label, index, error, error <= 0.07), out)
+        # A case with body trajectories and two variants at its finest resolution.
+        runs = [body_record("dp 0.02", 0), body_record("dp 0.01", 1),
+                body_record("dp 0.01", 1, "shell 4"), body_record("dp 0.01", 1, "shell 2")]
+        for number, run in enumerate(runs):
+            with open(os.path.join(results, f"rocks__{number}__cpu.json"), "w") as out:
+                json.dump(run, out)
         docs = os.path.join(work, "docs")
         os.makedirs(docs)
         report.write_report([os.path.join(work, "runs")], docs, name="checked", title="Checked",
@@ -53,6 +71,14 @@ def main():
                              "0.09 **fail**", "Reference: a book."):
                 if expected not in text:
                     failures.append(f"the report lacks '{expected}'")
+            shipped = [line for line in text.splitlines() if line.startswith("| rocks | as shipped |")]
+            if len(shipped) != 1:
+                failures.append(f"the base run of two variants is listed {len(shipped)} times, not once")
+            for variant in ("| rocks | shell 4 |", "| rocks | shell 2 |"):
+                if variant not in text:
+                    failures.append(f"the variant table lacks '{variant}'")
+            if "checked/rocks_series.png" not in text:
+                failures.append("no series chart of the body trajectories")
             links = re.findall(r"!\[[^\]]*\]\(([^)]+)\)", text)
             if not links:
                 failures.append("the report links no chart")
