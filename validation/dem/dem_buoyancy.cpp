@@ -8,6 +8,15 @@
 // averaged over t in [1.5, 2] s. DBC keeps the fluid a fraction of dp off the body's particles,
 // which floats the cube high: the 3 % is known short (draft_error, headline) and the
 // present behaviour is guarded at 8 % (draft_error_guard, the gate).
+// Heave: released off its equilibrium, the cube oscillates while it settles (heave_analysis.hpp on
+// its centre height, sampled every step up to t = 2 s: the turning points, so that the drift of
+// its mean height does not matter). No measured heave of this scene is shipped; two bounds any
+// correct coupling meets are judged: the swings decay (the third swing, one period after the
+// first, is the smaller: radiated waves and viscosity take energy, a coupling that pumps it
+// fails), and the period is at least T0 = 2 pi sqrt(rho_b s / (rho_w g)), the period of the
+// prism's mass rho_b s^2 on the hydrostatic stiffness rho_w g s per unit length without added
+// mass (any added mass lengthens it). The period, T0, the added mass they imply, (T / T0)^2 - 1
+// of the body's, and the damping ratio are reported in the metrics' descriptions.
 #include <cmath>
 #include <cstdio>
 #include <iterator>
@@ -15,6 +24,7 @@
 
 #include "dem_scene.hpp"
 #include "dem_validation.hpp"
+#include "heave_analysis.hpp"
 #include "solver/physics/particle_kind.hpp"
 
 namespace scree::dem_validation {
@@ -79,6 +89,34 @@ io::CaseData cube_in_tank(const Tank& tank, double density) {
   return scene.build();
 }
 
+// The heave metrics of one run (the bounds of the file comment) from the centre heights; a run
+// without four turning points fails both.
+void add_heave_metrics(ResultRecord& record, const std::vector<HeaveSample>& heights,
+                       double density) {
+  constexpr double kWaterDensity = 1000.0, kGravity = 9.81;
+  const Heave heave = analyse_heave(heights, 0.01 * kSide);
+  const double shortest = 2.0 * M_PI * std::sqrt(density * kSide / (kWaterDensity * kGravity));
+  const bool measured = std::isfinite(heave.period) && std::isfinite(heave.decay());
+  char description[320];
+  std::snprintf(description, sizeof description,
+                "third swing over the first, one period later (%.2f mm after %.2f mm; damping "
+                "ratio %.3f; %d turning points by t = 2 s): the heave decays",
+                1e3 * heave.third_swing, 1e3 * heave.first_swing,
+                damping_ratio_from_decay(heave.decay()), heave.turning_points);
+  record.add("heave_decay", measured ? heave.decay() : INFINITY, 1.0, "", description);
+  std::snprintf(description, sizeof description,
+                "T0 / T: heave period T = %.4f s against T0 = %.4f s (mass on the hydrostatic "
+                "stiffness, no added mass; T implies an added mass of %.2f of the body's)",
+                heave.period, shortest, std::pow(heave.period / shortest, 2.0) - 1.0);
+  record.add("heave_period_bound", measured ? shortest / heave.period : INFINITY, 1.0, "",
+             description);
+  std::printf(
+      "  buoyancy %s: heave period %.4f s (T0 %.4f s), swings %.2f -> %.2f mm (damping "
+      "ratio %.3f, %d turning points)\n",
+      record.resolution.c_str(), heave.period, shortest, 1e3 * heave.first_swing,
+      1e3 * heave.third_swing, damping_ratio_from_decay(heave.decay()), heave.turning_points);
+}
+
 }  // namespace
 
 std::vector<ResultRecord> run_buoyancy(const Options& options) {
@@ -98,8 +136,9 @@ std::vector<ResultRecord> run_buoyancy(const Options& options) {
     ResultRecord record;
     record.case_name = "buoyancy";
     record.reference =
-        "Archimedes: a cube of density 500 in water of 1000 floats at a draft of 0.5 side";
-    record.title = "Floating cube (density 500): equilibrium draft against Archimedes";
+        "Archimedes: a cube of density 500 in water of 1000 floats at a draft of 0.5 side; its "
+        "heave is bounded by decay and by the period without added mass";
+    record.title = "Floating cube (density 500): equilibrium draft against Archimedes, and heave";
     record.resolution = "side=" + std::to_string(tank.side) + "dp";
     // The side in dp orders the runs, so that runs of several --buoyancy-sides calls sort
     // together by resolution in the report.
@@ -116,6 +155,7 @@ std::vector<ResultRecord> run_buoyancy(const Options& options) {
     int samples = 0;
     double next_sample = 0.0;
     bool finite = true;
+    std::vector<HeaveSample> heights{{0.0, run.bodies().states[0].centre.z}};
     while (run.time() < 2.0) {
       run.step();
       const RigidBodyState& body = run.bodies().states[0];
@@ -123,6 +163,7 @@ std::vector<ResultRecord> run_buoyancy(const Options& options) {
         finite = false;
         break;
       }
+      heights.push_back({run.time(), body.centre.z});
       if (run.time() >= next_sample) {
         const double draft =
             tank_free_surface(run.particles(), tank.dp, tank.length) - (body.centre.z - half_side);
@@ -147,6 +188,7 @@ std::vector<ResultRecord> run_buoyancy(const Options& options) {
     record.add("draft_error", std::isfinite(error) ? error : INFINITY, 0.03, "", description);
     record.add("draft_error_guard", std::isfinite(error) ? error : INFINITY, 0.08, "",
                "the same error against the 8 % guard of the present DBC coupling");
+    add_heave_metrics(record, heights, 500.0);
     record.headline = "draft_error";
     record.gate = "draft_error_guard";
     record.wall_seconds = wall_clock() - start;
