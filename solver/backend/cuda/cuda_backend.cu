@@ -470,9 +470,7 @@ class CudaBackend final : public Backend {
 
   cuda::DeviceParticleView view(const DeviceBuffer<Vector3d>& positions,
                                 const DeviceBuffer<float4>& velocity_density) const {
-    return {positions.data(), velocity_density.data(),
-            kind_.data(),     settings_.model.equation_of_state,
-            id_.data(),       halo_or_null()};
+    return {positions.data(), velocity_density.data(), kind_.data(), id_.data(), halo_or_null()};
   }
 
   // The view of an interaction pass: with the pass's P / rho^2 per particle, computed now into

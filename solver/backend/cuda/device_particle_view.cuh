@@ -4,10 +4,10 @@
 // positions in double (as on the CPU, so both backends test the same distances), velocity and
 // density packed in one float4 (one 16-byte load per neighbour), and P/rho^2 read from
 // `pressure_terms`, which pressure_terms_kernel fills before each pass with the very equation of
-// state the CPU backend evaluates into its pressure-term array (TaitEquationOfState::pressure),
-// into a sort array that is free during the passes (no bytes per particle added).
-// It is also the `View` of compute_dem_contacts (solver/physics/dem/dem_contacts.hpp), which keys
-// the contact springs by the partner's id.
+// state the CPU backend evaluates into its pressure-term array
+// (TaitEquationOfState::pressure_term), into a sort array that is free during the passes (no bytes
+// per particle added). It is also the `View` of compute_dem_contacts
+// (solver/physics/dem/dem_contacts.hpp), which keys the contact springs by the partner's id.
 #pragma once
 
 #include <cuda_runtime.h>
@@ -15,7 +15,6 @@
 #include <cstdint>
 
 #include "solver/integrators/symplectic.hpp"
-#include "solver/physics/eos/tait.hpp"
 #include "solver/physics/vector3.hpp"
 
 namespace scree::cuda {
@@ -29,7 +28,6 @@ struct DeviceParticleView {
   const Vector3d* __restrict__ positions;
   const float4* __restrict__ velocity_density;
   const std::uint32_t* __restrict__ kinds;
-  TaitEquationOfState equation_of_state;
   const std::uint32_t* __restrict__ ids;
   // On several ranks (rank_staging.cuh): nonzero for the halo copies of other ranks' particles,
   // which bound no dt and enter no check (null on one rank); kHaloBeyondReach for those further
@@ -49,8 +47,8 @@ struct DeviceParticleView {
     return {packed.x, packed.y, packed.z};
   }
   __device__ __forceinline__ float density(std::uint32_t i) const { return velocity_density[i].w; }
-  // P / rho^2, computed from the density as the CPU backend computes its array.
-  // Only the interaction passes ask (their views come from CudaBackend::fluid_view).
+  // P / rho^2 as stored by pressure_terms_kernel; only the interaction passes ask (their views
+  // come from CudaBackend::fluid_view).
   __device__ __forceinline__ float pressure_term(std::uint32_t i) const {
     return pressure_terms[i];
   }

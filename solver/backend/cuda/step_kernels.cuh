@@ -126,8 +126,7 @@ __global__ void pressure_terms_kernel(const float4* __restrict__ velocity_densit
                                       float* __restrict__ pressure_terms) {
   const std::uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i >= count) return;
-  const float density = velocity_density[i].w;
-  pressure_terms[i] = equation_of_state.pressure(density) / (density * density);
+  pressure_terms[i] = equation_of_state.pressure_term(velocity_density[i].w);
 }
 
 // Interaction pass at the start of a step: rates[a] = (dv_a/dt, drho_a/dt), plus the maxima that

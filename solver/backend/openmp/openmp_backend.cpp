@@ -238,10 +238,8 @@ class OpenmpBackend final : public Backend {
     if (with_shifting) shift_velocity_.resize(count);
     const std::int64_t n = static_cast<std::int64_t>(count);
 #pragma omp parallel for schedule(static)
-    for (std::int64_t i = 0; i < n; ++i) {
-      const float density = state_.density[i];
-      pressure_term_[i] = model.equation_of_state.pressure(density) / (density * density);
-    }
+    for (std::int64_t i = 0; i < n; ++i)
+      pressure_term_[i] = model.equation_of_state.pressure_term(state_.density[i]);
     local_positions_.refresh(state_.position, state_.velocity, state_.density, pressure_term_,
                              state_.kind, sorted_cell_, settings_.grid);
     if (bodies_.contacts()) bodies_.count_pass(host_view(), cell_walker());

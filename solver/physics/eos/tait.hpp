@@ -42,6 +42,12 @@ struct TaitEquationOfState {
     return b_coefficient * (powf(ratio, gamma) - 1.0f);
   }
 
+  // P / rho^2, the pressure term of the momentum equation (fluid_pair_terms), which both backends
+  // store per particle before an interaction pass.
+  SCREE_HOSTDEVICE SCREE_FORCEINLINE float pressure_term(float density) const {
+    return pressure(density) / (density * density);
+  }
+
   template <TaitExponent kExponent = TaitExponent::any>
   SCREE_HOSTDEVICE SCREE_FORCEINLINE float sound_speed(float density) const {
     const float ratio = density * inverse_reference_density;
