@@ -134,8 +134,11 @@ __global__ void pressure_terms_kernel(const float4* __restrict__ velocity_densit
 // shift velocity s_a of each particle (shifting_velocity; zero for solids) to shift_velocities.
 // kTensile: Monaghan's artificial stress in the fluid-fluid pressure terms
 // (tensile_correction.hpp).
-// Both interaction passes are held to 64 registers (8 blocks of kBlockSize per SM, no spills at
-// sm_90): 72 unbounded, one block per SM fewer (docs/benchmarks.md, "Stored pressure term").
+// Both interaction passes are held to 64 registers (8 blocks of kBlockSize per SM): 72 unbounded,
+// one block per SM fewer (docs/benchmarks.md, "Stored pressure term"). At sm_90 (ptxas
+// -warn-spills) the instantiations without shifting do not spill, but for the cubic spline's
+// rates pass with tensile correction (16 bytes); with shifting the rates pass spills 60-72 bytes
+// and the corrector 4-16.
 template <class Kernel, bool kShifting = false, bool kTensile = false>
 __global__ void __launch_bounds__(kBlockSize, 8)
     rates_kernel(DeviceParticleView particles, CellNeighbourWalker walker, FluidModel model,
